@@ -26,7 +26,8 @@ foreach(suite common bearing_fd tables gear_dyn design cli dist)
     target_link_libraries(test_${suite} PRIVATE ${suite} doctest::doctest Threads::Threads)
   endif()
   target_compile_definitions(test_${suite} PRIVATE
-    BULLGEAR_TEST_DATA="${BULLGEAR_TEST_DATA}" BULLGEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    BULLGEAR_TEST_DATA="${BULLGEAR_TEST_DATA}" BULLGEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BULLGEAR_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/test_cache")  # tests/shared_test_cache.hpp
   doctest_discover_tests(test_${suite} TEST_PREFIX "${suite}: ")
 endforeach()
 

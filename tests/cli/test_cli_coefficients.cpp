@@ -15,6 +15,7 @@
 
 #include "common/json_reader.hpp"
 #include "tests/cli/cli_support.hpp"
+#include "tests/shared_test_cache.hpp"
 
 namespace fs = std::filesystem;
 using bullgear::Json;
@@ -32,7 +33,8 @@ struct ScratchCleanup {
 } cleanup;
 
 // The reference case with constant coefficients everywhere except the bull gear's journals (spin -1),
-// pinion 4's journals (spin +1) and pinion 4's thrust bearing, whose tables are generated.
+// pinion 4's journals (spin +1) and pinion 4's thrust bearing, whose tables are generated, once per build
+// tree (tests/shared_test_cache.hpp: these cases compare the export with lookups in the same tables).
 const std::string& table_case() {
   static const std::string path = [] {
     const fs::path src = fs::path(BULLGEAR_SOURCE_DIR) / "cases" / "igc_paper.json";
@@ -48,12 +50,16 @@ const std::string& table_case() {
     }
     const fs::path p = scratch() / "case.json";
     std::ofstream(p) << c.dump(1);
-    const auto r = run("tables --case " + p.string() + " --out " + (scratch() / "tables").string() + " --quiet");
+    const fs::path cache = test_cache::directory("cli_coefficients_tables");
+    const test_cache::Lock lock(cache);
+    const auto r = run("tables --case " + p.string() + " --out " + (cache / "tables").string() + " --quiet");
     REQUIRE_MESSAGE(r.code == 0, r.err);
     return p.string();
   }();
   return path;
 }
+
+fs::path tables_dir() { return test_cache::directory("cli_coefficients_tables") / "tables"; }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -102,7 +108,7 @@ TEST_CASE("bullgear coefficients: every row equals bullgear table lookup (frames
     CAPTURE(frame);
     const fs::path out = scratch() / ("out_" + frame);
     const auto r = run("coefficients --case " + c + " --condition 3 --speeds 600:4000:4 --frame " + frame +
-                       " --tables " + (scratch() / "tables").string() + " --out " + out.string() + " --quiet");
+                       " --tables " + tables_dir().string() + " --out " + out.string() + " --quiet");
     REQUIRE_MESSAGE(r.code == 0, r.err);
     const Json summary = Json::parse(r.out);  // the summary on stdout, provenance included
     CHECK(summary.at("provenance").at("command_line").size() > 3);
@@ -182,7 +188,7 @@ TEST_CASE("bullgear coefficients: US units, rpm table and ROSS JSON agree with t
   const std::string c = table_case();
   const fs::path si = scratch() / "units_si", us = scratch() / "units_us";
   const std::string base = "coefficients --case " + c + " --condition 2 --speeds 1000:3000:3 --tables " +
-                           (scratch() / "tables").string() + " --quiet --out ";
+                           tables_dir().string() + " --quiet --out ";
   REQUIRE(run(base + si.string()).code == 0);
   REQUIRE(run(base + us.string() + " --units us").code == 0);
   const auto a = read_csv(si / "coefficients.csv"), b = read_csv(us / "coefficients.csv");
@@ -220,7 +226,7 @@ TEST_CASE("bullgear coefficients: US units, rpm table and ROSS JSON agree with t
 TEST_CASE("bullgear coefficients: bad input exits 2 naming the option and writes nothing") {
   const std::string c = table_case();
   const fs::path out = scratch() / "bad";
-  const std::string base = "coefficients --case " + c + " --tables " + (scratch() / "tables").string() + " --out " +
+  const std::string base = "coefficients --case " + c + " --tables " + tables_dir().string() + " --out " +
                            out.string() + " ";
   struct Bad {
     std::string args, needle;

@@ -22,6 +22,7 @@
 #include "gear_dyn/sweep_simulation.hpp"
 #include "gear_dyn/table_binding.hpp"
 #include "tables/generate.hpp"
+#include "tests/shared_test_cache.hpp"
 
 using namespace bullgear;
 using namespace bullgear::gear_dyn;
@@ -37,10 +38,14 @@ struct Fixture {
   Fixture() {
     fs::create_directories(root);
     c = std::make_shared<const Case>(load_case(std::string(BULLGEAR_SOURCE_DIR) + "/cases/igc_paper.json"));
+    // The reference case's six tables, generated once per build tree (tests/shared_test_cache.hpp):
+    // every case here compares sweeps run with the same tables.
     tables::GenerateOptions g;
     g.quiet = true;
     g.threads = 2;
-    g.output_dir = (root / "tables").string();
+    const fs::path tables_dir = test_cache::directory("igc_paper_tables");
+    g.output_dir = tables_dir.string();
+    const test_cache::Lock lock(tables_dir);
     for (const auto& q : table_requests(*c)) tables::generate_table(q, g);
     sim.tables_dir = g.output_dir;
   }
