@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (fuzz/, clang, -fsanitize=fuzzer,address,undefined) in build-fuzz/ and
-# runs each for SECONDS (default 60), one after the other. Fails on any finding: a crash, a sanitizer
+# runs each for SECONDS (default 60), JOBS (default 2) at a time. Fails on any finding: a crash, a sanitizer
 # report, a leak, an uncaught exception other than bullgear's InputError, or a slow input (> 10 s).
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]      e.g. scripts/fuzz.sh 600 json case
 # Seeds (read recursively) come from cases/, tests/data/ and fuzz/seeds/; the growing corpus, the logs and any crashing
@@ -35,23 +35,45 @@ seeds_for() {
 }
 
 mkdir -p "$BUILD/corpus" "$BUILD/artifacts" "$BUILD/logs"
-status=0
-for h in "${HARNESSES[@]}"; do
-  corpus="$BUILD/corpus/$h"
+# One harness: its verdict goes to logs/<h>.verdict (printed in order at the end), its status is the
+# function's.
+run_one() {
+  local h=$1 corpus="$BUILD/corpus/$1" log="$BUILD/logs/$1.log" verdict="$BUILD/logs/$1.verdict"
   mkdir -p "$corpus"
-  seed_dirs=()
+  local seed_dirs=() d
   for d in $(seeds_for "$h"); do [[ -d "$d" ]] && seed_dirs+=("$d"); done
-  log="$BUILD/logs/$h.log"
-  echo "fuzz_$h: ${SECONDS_EACH} s (log $log)"
+  local start
   start=$(date +%s)
   if "$BUILD/fuzz/fuzz_$h" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -print_final_stats=1 -artifact_prefix="$BUILD/artifacts/$h-" "$corpus" "${seed_dirs[@]}" >"$log" 2>&1; then
+    local runs
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-    echo "  clean: $runs inputs in $(( $(date +%s) - start )) s, corpus $(ls "$corpus" | wc -l) files"
+    echo "  clean: $runs inputs in $(( $(date +%s) - start )) s, corpus $(ls "$corpus" | wc -l) files" >"$verdict"
   else
-    echo "  FINDING (see $log and $BUILD/artifacts/$h-*):"
-    grep -m5 -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | sed 's/^/    /' || true
-    status=1
+    { echo "  FINDING (see $log and $BUILD/artifacts/$h-*):"
+      grep -m5 -E 'ERROR|SUMMARY|terminate|what\(\)' "$log" | sed 's/^/    /' || true; } >"$verdict"
+    return 1
   fi
+}
+
+# JOBS harnesses at a time (each is single-threaded): CI's 7 x 15 s take 4 rounds on 2 cores, not 7.
+status=0
+running=0
+for h in "${HARNESSES[@]}"; do
+  echo "fuzz_$h: ${SECONDS_EACH} s (log $BUILD/logs/$h.log)"
+  run_one "$h" &
+  running=$((running + 1))
+  if (( running >= JOBS )); then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+done
+while (( running > 0 )); do
+  wait -n || status=1
+  running=$((running - 1))
+done
+for h in "${HARNESSES[@]}"; do
+  echo "fuzz_$h:"
+  cat "$BUILD/logs/$h.verdict"
 done
 exit $status
