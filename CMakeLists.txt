@@ -25,6 +25,20 @@ if(BULLGEAR_CCACHE AND BULLGEAR_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCH
   set(CMAKE_CXX_COMPILER_LAUNCHER ${_ccache})
   set(CMAKE_C_COMPILER_LAUNCHER ${_ccache})
 endif()
+# Unity builds of the libraries and the Python module (docs/performance/build.md): their sources
+# are compiled in batches of 8 per translation unit, so nlohmann/json, Eigen and the standard headers are
+# parsed, and their templates instantiated and optimised, once per batch instead of once per file (about
+# half the CPU time of a clean build). The test suites (tests/CMakeLists.txt), the CLI (below) and the
+# fuzz harnesses are left out: their files reuse helper names in anonymous namespaces (each cmd_*.cpp has
+# its own run() and reg). -DBULLGEAR_UNITY_BUILD=OFF for file-by-file development builds (a change then
+# recompiles one file, not its batch).
+option(BULLGEAR_UNITY_BUILD "Compile the libraries and the Python module as unity batches" ON)
+if(BULLGEAR_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  if(NOT DEFINED CMAKE_UNITY_BUILD_BATCH_SIZE)
+    set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endif()
 # Position-independent code everywhere: the static libraries can then be linked into a shared object
 # (a plugin, a Python module), and BUILD_SHARED_LIBS=ON needs it anyway.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -88,6 +102,7 @@ add_subdirectory(gear_dyn)
 add_subdirectory(design)
 add_subdirectory(dist)
 add_subdirectory(tools)
+set_target_properties(bullgear PROPERTIES UNITY_BUILD OFF)   # see BULLGEAR_UNITY_BUILD above
 include(PythonModule)  # BULLGEAR_PYTHON: on when pybind11 and Python are found (docs/python.md)
 if(BULLGEAR_PYTHON)
   add_subdirectory(python)

@@ -4,6 +4,7 @@ function(bullgear_fuzzer name)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${name} PROPERTIES UNITY_BUILD OFF)  # fuzz_cli_options adds the CLI's options.cpp
   target_compile_definitions(fuzz_${name} PRIVATE BULLGEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endfunction()

@@ -12,8 +12,11 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBULLGEAR_BUILD_BENCH=ON
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 BULLGEAR_JOBS="$jobs" scripts/test_install.sh build   # install, relocate, examples against the prefix, .deb
+# -O1 -g1: the sanitizers' own recommendation (-O1 or higher) and line tables, what a report's stack
+# trace needs. With UBSan, -O2 and full debug info made a file cost 2.8x as much to compile (gear_dyn/
+# case.cpp: 60 s against 22 s of CPU; docs/performance/build.md).
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_SANITIZE=ON -DBULLGEAR_BUILD_BENCH=OFF \
-  -DBUILD_SHARED_LIBS=ON
+  -DBUILD_SHARED_LIBS=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"

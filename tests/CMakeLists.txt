@@ -15,6 +15,8 @@ foreach(suite common bearing_fd tables gear_dyn design cli dist)
     endif()
   endforeach()
   add_executable(test_${suite} doctest_main.cpp ${suite_sources})
+  # Not unity-built: test files reuse helper names (load_case, kMu, Fixture, run) in anonymous namespaces.
+  set_target_properties(test_${suite} PROPERTIES UNITY_BUILD OFF)
   if(suite STREQUAL "cli" OR suite STREQUAL "dist")  # end to end: they run the bullgear executable
     target_link_libraries(test_${suite} PRIVATE common doctest::doctest)
     add_dependencies(test_${suite} bullgear)

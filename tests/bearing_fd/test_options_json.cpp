@@ -41,7 +41,9 @@ TEST_CASE("solver options: changing any one field changes the JSON, and only its
   };
   CHECK(journal.size() == detail::aggregate_field_count<JournalOptions>());
   const Json j0 = to_json(JournalOptions{});
-  for (const auto& [key, change] : journal) {
+  for (const auto& field : journal) {
+    const auto& key = field.first;  // not a structured binding: CHECK_MESSAGE's lambda (clang < 16)
+    const auto& change = field.second;
     JournalOptions o;
     change(o);
     const Json j = to_json(o);
@@ -62,7 +64,9 @@ TEST_CASE("solver options: changing any one field changes the JSON, and only its
   };
   CHECK(thrust.size() == detail::aggregate_field_count<ThrustOptions>());
   const Json t0 = to_json(ThrustOptions{});
-  for (const auto& [key, change] : thrust) {
+  for (const auto& field : thrust) {
+    const auto& key = field.first;
+    const auto& change = field.second;
     ThrustOptions o;
     change(o);
     const Json j = to_json(o);

@@ -18,7 +18,9 @@ TEST_CASE("canonical_key: old spellings -> canonical, canonical and unknown keys
   CHECK(canonical_key("speed_rpm") == "speed_rpm");
   CHECK(canonical_key("min_film_thickness_m") == "min_film_thickness_m");
   std::set<std::string> olds;
-  for (const auto& [o, c] : key_aliases()) {
+  for (const auto& alias : key_aliases()) {
+    const auto& o = alias.first;  // not a structured binding: CAPTURE's lambda needs C++20 clang >= 16 for those
+    const auto& c = alias.second;
     CAPTURE(o);
     CHECK(olds.insert(o).second);             // each old spelling once
     CHECK(canonical_key(c) == c);             // no chains

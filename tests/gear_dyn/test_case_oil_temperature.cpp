@@ -55,7 +55,9 @@ TEST_CASE("oil_supply_temperature_c of a condition sets every oil bearing's supp
   REQUIRE(c3.conditions.size() == 1);
   CHECK(c3.conditions[0].name == "3");
   CHECK(c3.conditions[0].load_factor == 1.5);
-  for (const auto& [key, b] : c3.bearings) {
+  for (const auto& entry : c3.bearings) {
+    const auto& key = entry.first;  // not a structured binding: CAPTURE's lambda (clang < 16)
+    const auto& b = entry.second;
     const BearingSpec& b2 = c2.bearings.at(key);
     CAPTURE(key);
     if (b.model == BearingModel::journal) {
