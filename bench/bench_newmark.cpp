@@ -1,6 +1,6 @@
 // Microseconds per Newmark step of the 30-DOF reference gear train (one core). Usage:
 //   bench_newmark [CASE.json] [CONDITION] [SPEED_RPM] [STEPS_PER_PERIOD] [TABLES_DIR] [--ramp TO_RPM]
-//                [--instantaneous] [--support-model MODEL]
+//                [--instantaneous] [--support-model MODEL] [--no-reuse] [--long N]
 // Defaults: tests/data/igc_constant.json, condition "2", 2280 r/min, 64 steps per mesh period.
 // Reports the median of 7 repeats of 200 mesh periods each (after a 100-period warm-up at SPEED_RPM),
 // in wall time and in thread CPU time (CLOCK_THREAD_CPUTIME_ID: robust to the machine being shared).
@@ -10,6 +10,10 @@
 // instantaneous reaction (they change at every step too, and in an impacting regime leave the tables' load
 // range: clamped and counted, cumulative over the run; default: the static reaction). --support-model:
 // replaces the case's support model (series_low_frequency | paper_direct_damping | journal_dofs).
+// --no-reuse: SimulationOptions::reuse_coefficients = false (every source looked up at every step,
+// as before it existed; the results are the same bits). --long N: afterwards N more steps with a
+// recorder, printing the resident set size (VmRSS, VmHWM from /proc/self/status) every N/10 steps:
+// the step must not grow memory.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,11 +31,25 @@ static double thread_cpu_us() {
   return 1e6 * double(t.tv_sec) + 1e-3 * double(t.tv_nsec);
 }
 
+// A field of /proc/self/status in kB (-1 if unavailable).
+static long status_kb(const char* key) {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long v = -1;
+  const size_t n = std::strlen(key);
+  while (std::fgets(line, sizeof line, f))
+    if (!std::strncmp(line, key, n)) v = std::atol(line + n);
+  std::fclose(f);
+  return v;
+}
+
 int main(int argc, char** argv) {
   using namespace bullgear::gear_dyn;
   std::vector<std::string> pos;
   double ramp_to = 0.0;
-  bool instantaneous = false;
+  bool instantaneous = false, no_reuse = false;
+  long long_steps = 0;
   std::string support_model;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--ramp") && a + 1 < argc)
@@ -40,6 +58,10 @@ int main(int argc, char** argv) {
       support_model = argv[++a];
     else if (!std::strcmp(argv[a], "--instantaneous"))
       instantaneous = true;
+    else if (!std::strcmp(argv[a], "--no-reuse"))
+      no_reuse = true;
+    else if (!std::strcmp(argv[a], "--long") && a + 1 < argc)
+      long_steps = std::stol(argv[++a]);
     else
       pos.push_back(argv[a]);
   }
@@ -51,6 +73,7 @@ int main(int argc, char** argv) {
   if (pos.size() > 4) opt.tables_dir = pos[4];
   opt.instantaneous_bearing_load = instantaneous;
   opt.clamp_table_range = instantaneous;  // the dynamic reaction leaves the static tables' range in the impacting regime
+  opt.reuse_coefficients = !no_reuse;
   try {
     bullgear::Json tree = expand_case(path);
     if (!support_model.empty()) set_support_model(tree, support_model_from_name(support_model, "--support-model"));
@@ -94,6 +117,17 @@ int main(int argc, char** argv) {
                 us[repeats / 2], us[0], us[repeats - 1], sim.statistics().mean_iterations(),
                 sim.statistics().contact_changes);
     std::printf("us/step thread CPU: median %.3f  min %.3f  max %.3f\n", cpu[repeats / 2], cpu[0], cpu[repeats - 1]);
+    if (long_steps > 0) {
+      double sum = 0.0;  // the recorder reads the sample like an output writer would
+      const Recorder rec = [&](const Sample& smp) { sum += smp.q[0] + smp.mesh_force_n[0] + smp.bearing_force_n[0]; };
+      const long chunk = std::max(1L, long_steps / 10);
+      std::printf("long run: %ld steps with a recorder; kB resident after each %ld:", long_steps, chunk);
+      for (long done = 0; done < long_steps; done += chunk) {
+        sim.run_steps(std::min(chunk, long_steps - done), rec);
+        std::printf(" %ld", status_kb("VmRSS:"));
+      }
+      std::printf("\nlong run: peak resident %ld kB (VmHWM), checksum %.6e\n", status_kb("VmHWM:"), sum);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_newmark: %s\n", e.what());
     return 1;

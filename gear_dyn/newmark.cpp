@@ -1,7 +1,9 @@
 #include "gear_dyn/newmark.hpp"
 
 #include <Eigen/LU>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "gear_dyn/mesh.hpp"
@@ -177,13 +179,43 @@ void NewmarkSolver::residual(double, double, double* r) {
     }
 }
 
-void NewmarkSolver::initial_acceleration(double phi, double dphi) {
+// sin and cos of one argument, computed at most once per phase (std::sin, std::cos: the same values).
+double NewmarkSolver::trig(double x, bool want_cos) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  Trig* e = nullptr;
+  for (Trig& t : trig_)
+    if (t.bits == bits) e = &t;
+  if (!e) {
+    trig_.push_back(Trig{bits});
+    e = &trig_.back();
+  }
+  if (want_cos) {
+    if (!e->has_cos) e->c = std::cos(x), e->has_cos = true;
+    return e->c;
+  }
+  if (!e->has_sin) e->s = std::sin(x), e->has_sin = true;
+  return e->s;
+}
+
+// k_m(tau), e_m(tau), de_m/dtau of every mesh at the phase phi: fourier_sin and fourier_sin_dphi
+// (gear_dyn/mesh.cpp) term by term in their order, with the sines and cosines of arguments that
+// repeat (the meshes' phases are usually equal, and eps and e share the mesh phase) evaluated once.
+void NewmarkSolver::mesh_excitation(double phi, double dphi) {
+  trig_.clear();  // keeps its capacity: no allocation after the first steps
   for (int m = 0; m < nm_; ++m) {
     const MeshTerm& t = meshes[m];
-    kt_[m] = t.k0 * (1.0 + fourier_sin(t.eps, t.eps_phase, phi));
-    et_[m] = fourier_sin(t.te, t.te_phase, phi);
-    edt_[m] = dphi * fourier_sin_dphi(t.te, t.te_phase, phi);
+    double se = 0.0, st = 0.0, sd = 0.0;
+    for (size_t j = 0; j < t.eps.size(); ++j) se += t.eps[j] * trig(double(j + 1) * phi + t.eps_phase[j], false);
+    for (size_t j = 0; j < t.te.size(); ++j) st += t.te[j] * trig(double(j + 1) * phi + t.te_phase[j], false);
+    for (size_t j = 0; j < t.te.size(); ++j) sd += t.te[j] * double(j + 1) * trig(double(j + 1) * phi + t.te_phase[j], true);
+    kt_[m] = t.k0 * (1.0 + se);
+    et_[m] = st;
+    edt_[m] = dphi * sd;
   }
+}
+
+void NewmarkSolver::initial_acceleration(double phi, double dphi) {
+  mesh_excitation(phi, dphi);
   for (int i = 0; i < n_; ++i) a[i] = 0.0;
   residual(phi, dphi, r_.data());  // r = C v + K q + sum u f - F  (a = 0)
   for (int i = 0; i < n_; ++i) a[i] = -r_[i];
@@ -196,12 +228,7 @@ StepReport NewmarkSolver::step(double h, double phi, double dphi) {
   qn_ = q;
   vn_ = v;
   an_ = a;
-  for (int m = 0; m < nm_; ++m) {
-    const MeshTerm& t = meshes[m];
-    kt_[m] = t.k0 * (1.0 + fourier_sin(t.eps, t.eps_phase, phi));
-    et_[m] = fourier_sin(t.te, t.te_phase, phi);
-    edt_[m] = dphi * fourier_sin_dphi(t.te, t.te_phase, phi);
-  }
+  mesh_excitation(phi, dphi);
   for (int i = 0; i < n_; ++i) q[i] = qn_[i] + h * vn_[i] + 0.25 * h * h * an_[i];
   if (any_journals_) {
     qjn_ = qj;

@@ -7,6 +7,7 @@
 // matrix. J = D + U diag(alpha) W^T is solved with the Woodbury identity: per-gear 2x2 inverses and a
 // (n_meshes x n_meshes) capacitance system. No allocation inside step().
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,14 @@ class NewmarkSolver {
   void factor(double h);
   void residual(double phi, double dphi, double* r);
   void apply_dinv(const double* r, double* y) const;
+  void mesh_excitation(double phi, double dphi);
+  double trig(double x, bool want_cos);
+  struct Trig {
+    std::uint64_t bits = 0;
+    bool has_sin = false, has_cos = false;
+    double s = 0.0, c = 0.0;
+  };
+  std::vector<Trig> trig_;  // the distinct arguments of the current phase
   int ng_ = 0, nm_ = 0, n_ = 0;
   bool factor_valid_ = false;
   double h_ = 0;

@@ -2,7 +2,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -44,6 +47,9 @@ struct Simulation::Impl {
   std::vector<double> Minv;    // per DOF 1/mass
   // sources per gear: journal left, journal right, thrust
   std::vector<std::array<std::shared_ptr<CoefficientSource>, 3>> src;
+  // Both journals of the gear have the same definition and are looked up live (not frozen): at the
+  // same load they give the same values. Separate sources all the same (each keeps its located load).
+  std::vector<char> same_journals;
   bool all_constant = true;
   std::vector<GearSupport> sup;
   NewmarkSolver nmk;
@@ -67,22 +73,77 @@ struct Simulation::Impl {
   }
   double mesh_omega(double r) const { return rpm_to_rad_s(r) * sys.input_teeth; }
 
+  // Magnitude and direction of the loads on a gear's left and right journals, and the thrust load.
+  // Static loads: the angle (TableSource keeps its cos, sin). Instantaneous loads: cos and sin as the
+  // components over the magnitude (no atan2, cos, sin at every step; round-off apart the same).
+  struct SupportLoads {
+    double left = 0, left_angle = 0, right = 0, right_angle = 0, axial = 0;
+    double left_cs[2] = {1, 0}, right_cs[2] = {1, 0};
+  };
+  SupportLoads support_loads(int g, bool use_dynamic) const {
+    const GearModel& gm = sys.gears[g];
+    double f[3] = {gm.load_force[0], gm.load_force[1], gm.load_force[2]};
+    double mo[2] = {gm.load_moment[0], gm.load_moment[1]};
+    if (use_dynamic) add_dynamic_support_load(g, f, mo);
+    const BearingLoads bl = split_bearing_loads(gm, f, mo);
+    SupportLoads s;
+    s.left = std::hypot(bl.left[0], bl.left[1]);
+    s.right = std::hypot(bl.right[0], bl.right[1]);
+    s.axial = bl.axial;
+    if (!use_dynamic) {
+      s.left_angle = std::atan2(bl.left[1], bl.left[0]);
+      s.right_angle = std::atan2(bl.right[1], bl.right[0]);
+    } else {
+      if (s.left > 0) s.left_cs[0] = bl.left[0] / s.left, s.left_cs[1] = bl.left[1] / s.left;
+      if (s.right > 0) s.right_cs[0] = bl.right[0] / s.right, s.right_cs[1] = bl.right[1] / s.right;
+    }
+    return s;
+  }
+  // The static loads depend only on the case and the condition: computed once (the same arithmetic as
+  // support_loads(g, false), so the same bits).
+  std::vector<SupportLoads> static_loads;
+  std::vector<ShaftStiffness> shafts;  // per gear, likewise fixed
+  // reuse_coefficients: the input speed of the last update with static loads (NaN: none kept).
+  double supports_rpm = std::numeric_limits<double>::quiet_NaN();
+
   void update_supports(double r_in, bool use_dynamic) {
+    // With static loads the coefficients are a function of the speed only: the same bits, the same
+    // supports and factorisation (docs/performance/dynamics.md).
+    if (!use_dynamic && opt.reuse_coefficients &&
+        std::bit_cast<std::uint64_t>(r_in) == std::bit_cast<std::uint64_t>(supports_rpm))
+      return;
+    supports_rpm = use_dynamic ? std::numeric_limits<double>::quiet_NaN() : r_in;
+    if (static_loads.empty())
+      for (int g = 0; g < ng; ++g) {
+        static_loads.push_back(support_loads(g, false));
+        shafts.push_back(shaft_stiffness(sys.gears[g].shaft_d, sys.gears[g].shaft_l, sys.gears[g].shaft_E));
+      }
     const double w_in = rpm_to_rad_s(r_in);
     for (int g = 0; g < ng; ++g) {
       const GearModel& gm = sys.gears[g];
-      double f[3] = {gm.load_force[0], gm.load_force[1], gm.load_force[2]};
-      double mo[2] = {gm.load_moment[0], gm.load_moment[1]};
-      if (use_dynamic) add_dynamic_support_load(g, f, mo);
-      const BearingLoads bl = split_bearing_loads(gm, f, mo);
+      const SupportLoads ld = use_dynamic ? support_loads(g, true) : static_loads[g];
       const double shaft_rpm = r_in * gm.speed_ratio;
       BearingCoefficients cL, cR, cT;
-      src[g][0]->evaluate(shaft_rpm, std::hypot(bl.left[0], bl.left[1]), std::atan2(bl.left[1], bl.left[0]), cL);
-      src[g][1]->evaluate(shaft_rpm, std::hypot(bl.right[0], bl.right[1]), std::atan2(bl.right[1], bl.right[0]), cR);
-      src[g][2]->evaluate(shaft_rpm, bl.axial, 0.0, cT);
-      sup[g] = combine_support(m2(cL.k), m2(cL.c), m2(cR.k), m2(cR.c), cT.k[0][0], cT.c[0][0], gm.shaft_d, gm.shaft_l,
-                               gm.shaft_E, gm.support_model);
-      stats.coefficient_updates += 3;
+      auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+      if (use_dynamic)
+        src[g][0]->evaluate_direction(shaft_rpm, ld.left, ld.left_cs[0], ld.left_cs[1], cL);
+      else
+        src[g][0]->evaluate(shaft_rpm, ld.left, ld.left_angle, cL);
+      // Both journals of the same definition at the same load: the same values.
+      if (opt.reuse_coefficients && same_journals[g] && same(ld.left, ld.right) && same(ld.left_angle, ld.right_angle) &&
+          same(ld.left_cs[0], ld.right_cs[0]) && same(ld.left_cs[1], ld.right_cs[1])) {
+        cR = cL;
+        stats.coefficient_updates += 2;
+      } else {
+        if (use_dynamic)
+          src[g][1]->evaluate_direction(shaft_rpm, ld.right, ld.right_cs[0], ld.right_cs[1], cR);
+        else
+          src[g][1]->evaluate(shaft_rpm, ld.right, ld.right_angle, cR);
+        stats.coefficient_updates += 3;
+      }
+      src[g][2]->evaluate(shaft_rpm, ld.axial, 0.0, cT);
+      sup[g] = combine_support(m2(cL.k), m2(cL.c), m2(cR.k), m2(cR.c), cT.k[0][0], cT.c[0][0], shafts[g], gm.shaft_l,
+                               gm.support_model);
       // Dimensionless blocks.
       GearBlock& b = nmk.blocks[g];
       const double m = gm.mass, w2 = wc * wc;
@@ -322,11 +383,13 @@ Simulation::Simulation(const Case& c, const std::string& condition_name, const S
 
   // Coefficient sources.
   I.src.resize(I.ng);
+  I.same_journals.assign(I.ng, 0);
   I.sup.resize(I.ng);
   std::map<std::string, std::shared_ptr<CoefficientSource>> shared_tables;
   for (int g = 0; g < I.ng; ++g) {
     const GearSpec& gs = c.gears[g];
     const std::string names[3] = {gs.journal_left, gs.journal_right, gs.thrust};
+    I.same_journals[g] = names[0] == names[1] && I.cond.mode != CoefficientMode::frozen;
     for (int k = 0; k < 3; ++k) {
       const BearingSpec& b = I.cs.bearings.at(names[k]);
       if (b.is_constant()) {

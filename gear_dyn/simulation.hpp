@@ -33,6 +33,12 @@ struct SimulationOptions {
   bool clamp_table_range = false;  // true: clamp lookups outside a table's range (counted) instead of stopping
   double divergence_limit_m = 5e-3;  // |translation| or |r_b * rotation| beyond this stops the run
   bool gyroscopic = true;            // omega * I_p terms (false only for validation)
+  // true: the bearing coefficients (and the factorisation that uses them) are kept while their inputs
+  // are bit-identical to the last evaluation's (static bearing loads at an unchanged speed), and the
+  // two journals of a gear that share a bearing definition and see the same load are looked up once.
+  // The results are bit-identical either way; false re-evaluates every source at every step (tests,
+  // benches).
+  bool reuse_coefficients = true;
   // "" when valid, else "field: problem" (common/validate.hpp); the Simulation constructor throws it.
   // Ranges: steps_per_mesh_period [4, 100000]; newton_tolerance (0, 0.01]; max_newton_iterations
   // [1, 1000]; divergence_limit_m (0, inf).
@@ -62,8 +68,8 @@ struct NewtonStatistics {
   long iterations = 0;          // summed over steps
   int max_iterations_in_step = 0;
   long contact_changes = 0;     // steps in which any mesh changed contact state
-  long coefficient_updates = 0; // bearing-coefficient evaluations (steps x sources)
-  long table_clamps = 0;        // lookups clamped to a table edge (clamp_table_range only)
+  long coefficient_updates = 0; // bearing-coefficient evaluations done (reuse_coefficients skips repeats)
+  long table_clamps = 0;        // lookups clamped to a table edge (clamp_table_range only), of those done
   double mean_iterations() const { return steps ? double(iterations) / double(steps) : 0.0; }
 };
 

@@ -31,15 +31,24 @@ Eigen::Matrix2d tilt_from_lateral(const Eigen::Matrix2d& K_sum, double l) {
   return 0.25 * l * l * T.transpose() * K_sum * T;
 }
 
+ShaftStiffness shaft_stiffness(double d, double l, double E) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {(d > 0 && E > 0) ? shaft_lateral_stiffness(d, l, E) : inf, (d > 0 && E > 0) ? shaft_tilt_stiffness(d, l, E) : inf};
+}
+
 GearSupport combine_support(const Eigen::Matrix2d& KL, const Eigen::Matrix2d& CL, const Eigen::Matrix2d& KR,
                             const Eigen::Matrix2d& CR, double k_thrust, double c_thrust, double d, double l,
                             double E, SupportModel model) {
+  return combine_support(KL, CL, KR, CR, k_thrust, c_thrust, shaft_stiffness(d, l, E), l, model);
+}
+
+GearSupport combine_support(const Eigen::Matrix2d& KL, const Eigen::Matrix2d& CL, const Eigen::Matrix2d& KR,
+                            const Eigen::Matrix2d& CR, double k_thrust, double c_thrust, const ShaftStiffness& shaft,
+                            double l, SupportModel model) {
   GearSupport s;
   s.kx = k_thrust;
   s.cx = c_thrust;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double ks = (d > 0 && E > 0) ? shaft_lateral_stiffness(d, l, E) : inf;
-  const double ko = (d > 0 && E > 0) ? shaft_tilt_stiffness(d, l, E) : inf;
+  const double ks = shaft.lateral, ko = shaft.tilt;
   const Eigen::Matrix2d Ksum = KL + KR, Csum = CL + CR;
   series_with_shaft(Ksum, Csum, ks, s.K_lat, s.C_lat);
   series_with_shaft(tilt_from_lateral(Ksum, l), tilt_from_lateral(Csum, l), ko, s.K_tilt, s.C_tilt);

@@ -49,6 +49,16 @@ GearSupport combine_support(const Eigen::Matrix2d& KL, const Eigen::Matrix2d& CL
                             const Eigen::Matrix2d& CR, double k_thrust, double c_thrust, double shaft_d,
                             double shaft_l, double shaft_E,
                             SupportModel model = SupportModel::series_low_frequency);
+// The shaft's lateral and tilting stiffness as combine_support uses them (inf for a rigid shaft,
+// d = 0 or E = 0), and combine_support with them given: a caller that combines at every step
+// computes them once (the same values, so the same result bit for bit).
+struct ShaftStiffness {
+  double lateral = 0.0, tilt = 0.0;
+};
+ShaftStiffness shaft_stiffness(double shaft_d, double shaft_l, double shaft_E);
+GearSupport combine_support(const Eigen::Matrix2d& KL, const Eigen::Matrix2d& CL, const Eigen::Matrix2d& KR,
+                            const Eigen::Matrix2d& CR, double k_thrust, double c_thrust, const ShaftStiffness& shaft,
+                            double shaft_l, SupportModel model);
 
 // journal_dofs: the map from the journals' chord coordinates x = (c_y, c_z, phi_y, phi_z) (mid-span
 // translation of the line through both journals, and its rotation) to the journal displacements

@@ -1,16 +1,22 @@
 #!/usr/bin/env python3
 """Figures 5-11 of the reference paper from the CSVs written by `bullgear reproduce`.
 
-usage: plot_reproduction.py RESULTS_DIR [--quiet]
+usage: plot_reproduction.py RESULTS_DIR [--quiet] [--jobs N]
 
 Reads RESULTS_DIR/{bifurcation,statistics,waterfall_y4,waterfall_F24,correlation_c1_c2,
 time_signals_y4_condition1}.csv and summary.json (layout: docs/reproduction.md) and writes
 fig5_bifurcation_y4.png ... fig11_F24_mean_pp_rms.png next to them. Axes: input speed in r/min,
 frequency in multiples of the mesh frequency f_m; displacements in micrometres, forces in newtons.
 Exit status: 0 done, 2 bad input (missing results), 3 matplotlib/numpy not available.
+
+The figures are independent: they are drawn by N worker processes (default: the CPUs this process
+may run on), forked after matplotlib is imported so that the import (most of a small figure's cost)
+is paid once; each worker reads only the CSVs its figure needs. The pixels are those of a
+sequential run (--jobs 1): every figure is drawn by the same code from the same data.
 """
 import csv
 import json
+import multiprocessing
 import os
 import sys
 
@@ -31,6 +37,7 @@ UM = 1e6  # m -> um
 def read_rows(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
 
 
 def condition_order(summary):
@@ -186,37 +193,120 @@ def fig_stats(rows, summary, out, output, keys, fname, title, scale, unit):
     plt.close(fig)
 
 
+# The figures, most expensive first (the pool then balances the rest around them). Each entry: name,
+# the CSVs it reads (optional ones may be missing), and how it draws them.
+def _fig5(d, summary, rows):
+    fig_bifurcation(rows["bifurcation.csv"], summary, d)
+
+
+def _fig6(d, summary, rows):
+    waterfall(rows["waterfall_y4.csv"], summary, d, "fig6_waterfall_y4.png", "Fig. 6: spectra of y4 against input speed",
+              UM, "µm")
+
+
+def _fig7(d, summary, rows):
+    if rows["correlation_c1_c2.csv"]:
+        fig_correlation(rows["correlation_c1_c2.csv"], d)
+
+
+def _fig8(d, summary, rows):
+    fig_time_signals(rows["time_signals_y4_condition1.csv"], d)
+
+
+def _fig9(d, summary, rows):
+    fig_stats(rows["statistics.csv"], summary, d, "y4", [("peak_to_peak", "peak to peak"), ("std_dev", "standard deviation")],
+              "fig9_y4_pp_std.png", "Fig. 9: peak-to-peak value and standard deviation of y4", UM, "µm")
+
+
+def _fig10(d, summary, rows):
+    waterfall(rows["waterfall_F24.csv"], summary, d, "fig10_waterfall_F24.png",
+              "Fig. 10: spectra of the 2-4 mesh force against input speed", 1.0, "N")
+
+
+def _fig11(d, summary, rows):
+    fig_stats(rows["statistics.csv"], summary, d, "F24", [("mean", "mean"), ("peak_to_peak", "peak to peak"), ("rms", "RMS")],
+              "fig11_F24_mean_pp_rms.png", "Fig. 11: mean, peak-to-peak value and RMS of the 2-4 mesh force", 1.0, "N")
+
+
+FIGURES = [
+    ("fig5", ["bifurcation.csv"], _fig5),
+    ("fig10", ["waterfall_F24.csv"], _fig10),
+    ("fig6", ["waterfall_y4.csv"], _fig6),
+    ("fig8", ["time_signals_y4_condition1.csv"], _fig8),
+    ("fig9", ["statistics.csv"], _fig9),
+    ("fig11", ["statistics.csv"], _fig11),
+    ("fig7", ["correlation_c1_c2.csv"], _fig7),
+]
+OPTIONAL = {"correlation_c1_c2.csv"}
+
+_summary = None  # set before the workers fork: they inherit it
+
+
+def _draw(task):
+    """Reads the CSVs of one figure and draws it; returns an error message on unreadable input."""
+    d, k = task
+    _, files, draw = FIGURES[k]
+    rows = {}
+    try:
+        for name in files:
+            path = os.path.join(d, name)
+            rows[name] = read_rows(path) if (name not in OPTIONAL or os.path.exists(path)) else []
+    except (OSError, ValueError) as exc:
+        return f"plot_reproduction.py: cannot read the results in {d}: {exc}"
+    draw(d, _summary, rows)
+    return None
+
+
+def default_jobs():
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
 def main(argv):
-    args = [a for a in argv[1:] if not a.startswith("--")]
-    quiet = "--quiet" in argv
+    global _summary
+    args, quiet, jobs = [], False, default_jobs()
+    it = iter(argv[1:])
+    for a in it:
+        if a == "--quiet":
+            quiet = True
+        elif a == "--jobs":
+            try:
+                jobs = int(next(it, ""))
+            except ValueError:
+                jobs = 0
+            if jobs < 1:
+                print("plot_reproduction.py: --jobs needs a whole number >= 1", file=sys.stderr)
+                return 2
+        elif a.startswith("--"):
+            continue  # unknown options were ignored before --jobs existed; still are
+        else:
+            args.append(a)
     if len(args) != 1:
         print(__doc__, file=sys.stderr)
         return 2
     d = args[0]
     try:
         with open(os.path.join(d, "summary.json")) as f:
-            summary = json.load(f)
-        bif = read_rows(os.path.join(d, "bifurcation.csv"))
-        stats = read_rows(os.path.join(d, "statistics.csv"))
-        wy4 = read_rows(os.path.join(d, "waterfall_y4.csv"))
-        wf24 = read_rows(os.path.join(d, "waterfall_F24.csv"))
-        ts = read_rows(os.path.join(d, "time_signals_y4_condition1.csv"))
-        corr_path = os.path.join(d, "correlation_c1_c2.csv")
-        corr = read_rows(corr_path) if os.path.exists(corr_path) else []
+            _summary = json.load(f)
+        for _, files, _ in FIGURES:  # every required input present before any figure is drawn
+            for name in files:
+                if name not in OPTIONAL and not os.path.isfile(os.path.join(d, name)):
+                    raise OSError(f"no {name}")
     except (OSError, ValueError) as exc:
         print(f"plot_reproduction.py: cannot read the results in {d}: {exc}", file=sys.stderr)
         return 2
-    fig_bifurcation(bif, summary, d)
-    waterfall(wy4, summary, d, "fig6_waterfall_y4.png", "Fig. 6: spectra of y4 against input speed", UM, "µm")
-    if corr:
-        fig_correlation(corr, d)
-    fig_time_signals(ts, d)
-    fig_stats(stats, summary, d, "y4", [("peak_to_peak", "peak to peak"), ("std_dev", "standard deviation")],
-              "fig9_y4_pp_std.png", "Fig. 9: peak-to-peak value and standard deviation of y4", UM, "µm")
-    waterfall(wf24, summary, d, "fig10_waterfall_F24.png",
-              "Fig. 10: spectra of the 2-4 mesh force against input speed", 1.0, "N")
-    fig_stats(stats, summary, d, "F24", [("mean", "mean"), ("peak_to_peak", "peak to peak"), ("rms", "RMS")],
-              "fig11_F24_mean_pp_rms.png", "Fig. 11: mean, peak-to-peak value and RMS of the 2-4 mesh force", 1.0, "N")
+    tasks = [(d, k) for k in range(len(FIGURES))]
+    if jobs == 1 or "fork" not in multiprocessing.get_all_start_methods():
+        errors = [_draw(t) for t in tasks]
+    else:
+        with multiprocessing.get_context("fork").Pool(min(jobs, len(tasks))) as pool:
+            errors = pool.map(_draw, tasks, chunksize=1)
+    errors = [e for e in errors if e]
+    if errors:
+        print(errors[0], file=sys.stderr)
+        return 2
     if not quiet:
         print(f"plot_reproduction.py: figures written to {d}", file=sys.stderr)
     return 0

@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 
@@ -173,5 +175,75 @@ TEST_CASE("a table of other solver options, another bearing or too narrow a rang
     for (double& l : t.load_n) l *= 4.0;  // misses the static load
   });
   CHECK(e3.find("covers loads") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// SimulationOptions::reuse_coefficients keeps the supports (and their factorisation) while the
+// lookups' inputs are bit-identical and looks up once the two journals of a gear that share a
+// definition and a load. It is the same arithmetic, so the trajectory must be the same bits as the
+// one that looks every source up at every step, also at 2280 r/min where the response is chaotic
+// (any difference in the last bit would grow), with coefficients that vary with speed and load.
+TEST_CASE("reusing bearing coefficients gives the same bits as looking them up at every step") {
+  const std::string path = std::string(BULLGEAR_SOURCE_DIR) + "/cases/igc_paper.json";
+  const Case c = load_case(path);
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("bullgear_reuse_tables_test_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  auto vary = [](tables::Table& t) {  // every coefficient a different smooth function of speed and load
+    const auto& q = tables::quantities(t.kind);
+    for (size_t k = 0; k < q.size(); ++k)
+      for (int p = 0; p < t.points(); ++p) {
+        const double s = t.speed_rpm[p % t.n_speed()] / t.speed_rpm[0], w = t.load_n[p / t.n_speed()] / t.load_n[0];
+        double& v = t.values[k][p];
+        v = (v != 0.0 ? v : 0.1 * kJ) * (1.0 + 0.2 * std::log(s) + 0.03 * double(k)) * std::pow(w, 0.3);
+      }
+  };
+  for (const auto& r : table_requests(c)) write_flat_table(dir, r, vary);
+  struct Mode {
+    const char* name;
+    double ramp_to;
+    bool instantaneous;
+  };
+  const Mode modes[] = {{"constant speed", 0.0, false}, {"speed ramp", 2600.0, false}, {"instantaneous load", 0.0, true}};
+  const int periods = 20, spp = 64;
+  for (const char* cond : {"1", "2", "3"})
+    for (const Mode& m : modes) {
+      CAPTURE(cond);
+      CAPTURE(m.name);
+      SimulationOptions reuse;
+      reuse.tables_dir = dir;
+      reuse.instantaneous_bearing_load = m.instantaneous;
+      reuse.clamp_table_range = m.instantaneous;
+      SimulationOptions every = reuse;
+      every.reuse_coefficients = false;
+      Simulation a(c, cond, reuse), b(c, cond, every);
+      std::vector<double> qa, qb;
+      for (auto [sim, out] : {std::pair{&a, &qa}, std::pair{&b, &qb}}) {
+        sim->set_speed(2280.0);
+        sim->run_periods(10, nullptr);
+        if (m.ramp_to > 0) sim->set_speed_ramp(m.ramp_to, 2.0 * periods / sim->mesh_frequency_hz());
+        sim->reset_statistics();
+        sim->run_periods(periods, [&](const Sample& s) {
+          out->insert(out->end(), s.q.begin(), s.q.end());
+          out->insert(out->end(), s.bearing_force_n.begin(), s.bearing_force_n.end());
+        });
+      }
+      REQUIRE(qa.size() == qb.size());
+      long differing = 0;
+      for (size_t i = 0; i < qa.size(); ++i) differing += std::bit_cast<std::uint64_t>(qa[i]) != std::bit_cast<std::uint64_t>(qb[i]);
+      CHECK(differing == 0);
+      const long steps = long(periods) * spp;
+      REQUIRE(b.statistics().steps == steps);
+      const long live = std::string(cond) == "1" ? 0 : 15;  // Condition 1 freezes its coefficients
+      const long ua = a.statistics().coefficient_updates, ub = b.statistics().coefficient_updates;
+      MESSAGE("condition " << cond << ", " << m.name << ": evaluations per step " << double(ua) / steps
+                           << " reusing, " << double(ub) / steps << " at every step");
+      if (live == 0) continue;
+      CHECK(ub == live * steps);
+      if (m.ramp_to > 0 || m.instantaneous)
+        CHECK(ua == live * steps);  // speed or load new at every step; the helical moments make the two journals' loads differ
+      else
+        CHECK(ua == 0);  // constant speed, static loads: evaluated once, before the timed steps
+    }
   std::filesystem::remove_all(dir);
 }
