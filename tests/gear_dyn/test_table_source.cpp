@@ -78,6 +78,7 @@ TEST_CASE("flat tables give the constant-coefficient run to round-off") {
 
   SimulationOptions opt;
   opt.tables_dir = dir;
+  opt.reuse_coefficients = false;  // the tables consulted at every step (reuse: the next test case)
   for (const char* cond : {"1", "2"}) {
     Simulation a(table_case, cond, opt), b(const_case, cond, opt);
     a.set_speed(1000.0);  // periodic regime (at 2280 r/min the response is chaotic: round-off grows)
@@ -194,8 +195,10 @@ TEST_CASE("reusing bearing coefficients gives the same bits as looking them up a
     for (size_t k = 0; k < q.size(); ++k)
       for (int p = 0; p < t.points(); ++p) {
         const double s = t.speed_rpm[p % t.n_speed()] / t.speed_rpm[0], w = t.load_n[p / t.n_speed()] / t.load_n[0];
+        const std::string name = q[k].name;
+        const double cross = name.rfind("c_", 0) == 0 ? 0.02 * kJc : 0.02 * kJ;  // small cross-coupling
         double& v = t.values[k][p];
-        v = (v != 0.0 ? v : 0.1 * kJ) * (1.0 + 0.2 * std::log(s) + 0.03 * double(k)) * std::pow(w, 0.3);
+        v = (v != 0.0 ? v : cross) * (1.0 + 0.1 * std::log(s) + 0.01 * double(k)) * std::pow(w, 0.2);
       }
   };
   for (const auto& r : table_requests(c)) write_flat_table(dir, r, vary);
@@ -206,10 +209,11 @@ TEST_CASE("reusing bearing coefficients gives the same bits as looking them up a
   };
   const Mode modes[] = {{"constant speed", 0.0, false}, {"speed ramp", 2600.0, false}, {"instantaneous load", 0.0, true}};
   const int periods = 20, spp = 64;
-  for (const char* cond : {"1", "2", "3"})
+  for (const std::string cond : {"1", "2", "3"})
     for (const Mode& m : modes) {
+      const std::string mode = m.name;
       CAPTURE(cond);
-      CAPTURE(m.name);
+      CAPTURE(mode);
       SimulationOptions reuse;
       reuse.tables_dir = dir;
       reuse.instantaneous_bearing_load = m.instantaneous;
@@ -234,9 +238,9 @@ TEST_CASE("reusing bearing coefficients gives the same bits as looking them up a
       CHECK(differing == 0);
       const long steps = long(periods) * spp;
       REQUIRE(b.statistics().steps == steps);
-      const long live = std::string(cond) == "1" ? 0 : 15;  // Condition 1 freezes its coefficients
+      const long live = cond == "1" ? 0 : 15;  // Condition 1 freezes its coefficients
       const long ua = a.statistics().coefficient_updates, ub = b.statistics().coefficient_updates;
-      MESSAGE("condition " << cond << ", " << m.name << ": evaluations per step " << double(ua) / steps
+      MESSAGE("condition " << cond << ", " << mode << ": evaluations per step " << double(ua) / steps
                            << " reusing, " << double(ub) / steps << " at every step");
       if (live == 0) continue;
       CHECK(ub == live * steps);
