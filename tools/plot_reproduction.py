@@ -49,12 +49,12 @@ def label(summary, cond):
     return f"Condition {cond} (load x{c.get('load_factor', 1):g}, {c.get('coefficients', '')})"
 
 
-def fig_bifurcation(rows, summary, out):
+def fig_bifurcation(points, summary, out):
+    """points: read_bifurcation of the CSV."""
     conds = condition_order(summary)
     fig, axes = plt.subplots(len(conds), 1, figsize=(8, 3.0 * len(conds)), sharex=True, squeeze=False)
     for ax, cond in zip(axes[:, 0], conds):
-        pts = [(float(r["speed_rpm"]), float(r["value"]) * UM) for r in rows
-               if r["condition"] == cond and r["output"] == "y4" and r["direction"] == "up"]
+        pts = points.get(cond, [])
         if pts:
             x, y = zip(*pts)
             ax.plot(x, y, ",", color="k", markersize=1, rasterized=True)
@@ -72,22 +72,45 @@ def fig_bifurcation(rows, summary, out):
     plt.close(fig)
 
 
-def spectra_by_speed(rows, cond, max_order):
-    by_speed = {}
-    for r in rows:
-        if r["condition"] == cond and r["direction"] == "up":
-            f = float(r["f_over_fm"])
-            if f <= max_order + 1e-9:
-                by_speed.setdefault(float(r["speed_rpm"]), []).append((f, float(r["amplitude"])))
-    return {s: sorted(v) for s, v in by_speed.items()}
+def columns(header, *names):
+    return [header.index(n) for n in names]
 
 
-def waterfall(rows, summary, out, fname, title, scale, unit, max_order=3.0, max_lines=70):
-    """3-D waterfall like the paper (one spectrum line per speed) and a 2-D map (colour: log amplitude)."""
+def read_spectra(path, max_order):
+    """{condition: {speed: [(f/f_m, amplitude), ...] sorted}} of the upward sweep up to max_order, in
+    one pass over the file (a waterfall CSV has ~10^5 rows per condition)."""
+    out = {}
+    lim = max_order + 1e-9
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        ic, idr, isp, iff, ia = columns(next(reader), "condition", "direction", "speed_rpm", "f_over_fm", "amplitude")
+        for row in reader:
+            if row[idr] == "up":
+                fv = float(row[iff])
+                if fv <= lim:
+                    out.setdefault(row[ic], {}).setdefault(float(row[isp]), []).append((fv, float(row[ia])))
+    return {c: {s: sorted(v) for s, v in by.items()} for c, by in out.items()}
+
+
+def read_bifurcation(path, output="y4"):
+    """{condition: [(speed_rpm, value), ...]} of the upward sweep of one output, in file order."""
+    out = {}
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        ic, io, idr, isp, iv = columns(next(reader), "condition", "output", "direction", "speed_rpm", "value")
+        for row in reader:
+            if row[io] == output and row[idr] == "up":
+                out.setdefault(row[ic], []).append((float(row[isp]), float(row[iv]) * UM))
+    return out
+
+
+def waterfall(spectra, summary, out, fname, title, scale, unit, max_lines=70):
+    """3-D waterfall like the paper (one spectrum line per speed) and a 2-D map (colour: log amplitude).
+    spectra: read_spectra of the CSV."""
     conds = condition_order(summary)
     fig = plt.figure(figsize=(5.2 * len(conds), 9.0))
     for i, cond in enumerate(conds):
-        data = spectra_by_speed(rows, cond, max_order)
+        data = spectra.get(cond, {})
         speeds = sorted(data)
         if not speeds:
             continue
@@ -228,6 +251,13 @@ def _fig11(d, summary, rows):
               "fig11_F24_mean_pp_rms.png", "Fig. 11: mean, peak-to-peak value and RMS of the 2-4 mesh force", 1.0, "N")
 
 
+# How a figure's CSV is read (default: read_rows, a dict per row).
+READERS = {
+    "bifurcation.csv": read_bifurcation,
+    "waterfall_y4.csv": lambda path: read_spectra(path, 3.0),
+    "waterfall_F24.csv": lambda path: read_spectra(path, 3.0),
+}
+
 FIGURES = [
     ("fig5", ["bifurcation.csv"], _fig5),
     ("fig10", ["waterfall_F24.csv"], _fig10),
@@ -250,7 +280,7 @@ def _draw(task):
     try:
         for name in files:
             path = os.path.join(d, name)
-            rows[name] = read_rows(path) if (name not in OPTIONAL or os.path.exists(path)) else []
+            rows[name] = READERS.get(name, read_rows)(path) if (name not in OPTIONAL or os.path.exists(path)) else []
     except (OSError, ValueError) as exc:
         return f"plot_reproduction.py: cannot read the results in {d}: {exc}"
     draw(d, _summary, rows)
