@@ -2,7 +2,6 @@
 // Where a bearing's stiffness and damping come from at run time: constant values, a table lookup at
 // the shaft's current speed and the bearing's current load (rotated from the load frame into the
 // gear's (y, z) frame), or a table evaluated once ("frozen", the paper's Condition 1).
-#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -24,13 +23,6 @@ class CoefficientSource {
   virtual bool is_constant() const = 0;
   // speed_rpm: shaft speed; load_n: static load magnitude; load_angle_rad: its direction from +y to +z.
   virtual void evaluate(double speed_rpm, double load_n, double load_angle_rad, BearingCoefficients& out) const = 0;
-  // The same with the load direction given by the cosine and sine of its angle (a caller that has
-  // the load's components saves the atan2, cos and sin; the values then differ from evaluate's by
-  // the round-off of cos(atan2(y, x)) against x / hypot(x, y)).
-  virtual void evaluate_direction(double speed_rpm, double load_n, double cos_psi, double sin_psi,
-                                  BearingCoefficients& out) const {
-    evaluate(speed_rpm, load_n, std::atan2(sin_psi, cos_psi), out);
-  }
   virtual long clamped_count() const { return 0; }
 };
 
@@ -39,7 +31,6 @@ class ConstantSource final : public CoefficientSource {
   explicit ConstantSource(const BearingCoefficients& c) : c_(c) {}
   bool is_constant() const override { return true; }
   void evaluate(double, double, double, BearingCoefficients& out) const override { out = c_; }
-  void evaluate_direction(double, double, double, double, BearingCoefficients& out) const override { out = c_; }
 
  private:
   BearingCoefficients c_;
@@ -54,12 +45,9 @@ class TableSource final : public CoefficientSource {
   TableSource(std::shared_ptr<const tables::TableLookup> table, bool journal, int spin_sign);
   bool is_constant() const override { return false; }
   void evaluate(double speed_rpm, double load_n, double load_angle_rad, BearingCoefficients& out) const override;
-  void evaluate_direction(double speed_rpm, double load_n, double cos_psi, double sin_psi,
-                          BearingCoefficients& out) const override;
   long clamped_count() const override;
 
  private:
-  void evaluate_rotated(double speed_rpm, double load_n, double cos_psi, double sin_psi, BearingCoefficients& out) const;
   std::shared_ptr<const tables::TableLookup> table_;
   bool journal_;
   int spin_sign_;
@@ -73,7 +61,6 @@ class FrozenSource final : public CoefficientSource {
   FrozenSource(const CoefficientSource& inner, double speed_rpm, double load_n, double load_angle_rad);
   bool is_constant() const override { return true; }
   void evaluate(double, double, double, BearingCoefficients& out) const override { out = c_; }
-  void evaluate_direction(double, double, double, double, BearingCoefficients& out) const override { out = c_; }
 
  private:
   BearingCoefficients c_;

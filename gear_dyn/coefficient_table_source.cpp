@@ -11,27 +11,17 @@ TableSource::TableSource(std::shared_ptr<const tables::TableLookup> table, bool 
     : table_(std::move(table)), journal_(journal), spin_sign_(spin_sign >= 0 ? 1 : -1) {}
 
 void TableSource::evaluate(double speed_rpm, double load_n, double load_angle_rad, BearingCoefficients& out) const {
-  if (journal_ && std::bit_cast<std::uint64_t>(load_angle_rad) != std::bit_cast<std::uint64_t>(psi_)) {  // same bits: same cos, sin
-    psi_ = load_angle_rad;
-    cos_psi_ = std::cos(load_angle_rad);
-    sin_psi_ = std::sin(load_angle_rad);
-  }
-  evaluate_rotated(speed_rpm, load_n, cos_psi_, sin_psi_, out);
-}
-
-void TableSource::evaluate_direction(double speed_rpm, double load_n, double cos_psi, double sin_psi,
-                                     BearingCoefficients& out) const {
-  evaluate_rotated(speed_rpm, load_n, cos_psi, sin_psi, out);
-}
-
-void TableSource::evaluate_rotated(double speed_rpm, double load_n, double cos_psi, double sin_psi,
-                                   BearingCoefficients& out) const {
   tables::CoefficientSet set;
   if (!slice_.owner || std::bit_cast<std::uint64_t>(load_n) != std::bit_cast<std::uint64_t>(slice_.load_n))
     table_->prepare_load(load_n, slice_);
   table_->evaluate(speed_rpm, slice_, set);
   if (journal_) {
-    tables::load_frame_to_yz(set, cos_psi, sin_psi, spin_sign_, out.k, out.c);
+    if (std::bit_cast<std::uint64_t>(load_angle_rad) != std::bit_cast<std::uint64_t>(psi_)) {  // same bits: same cos, sin
+      psi_ = load_angle_rad;
+      cos_psi_ = std::cos(load_angle_rad);
+      sin_psi_ = std::sin(load_angle_rad);
+    }
+    tables::load_frame_to_yz(set, cos_psi_, sin_psi_, spin_sign_, out.k, out.c);
   } else {
     out = BearingCoefficients{};
     out.k[0][0] = set.k[0][0];

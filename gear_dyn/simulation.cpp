@@ -74,11 +74,8 @@ struct Simulation::Impl {
   double mesh_omega(double r) const { return rpm_to_rad_s(r) * sys.input_teeth; }
 
   // Magnitude and direction of the loads on a gear's left and right journals, and the thrust load.
-  // Static loads: the angle (TableSource keeps its cos, sin). Instantaneous loads: cos and sin as the
-  // components over the magnitude (no atan2, cos, sin at every step; round-off apart the same).
   struct SupportLoads {
     double left = 0, left_angle = 0, right = 0, right_angle = 0, axial = 0;
-    double left_cs[2] = {1, 0}, right_cs[2] = {1, 0};
   };
   SupportLoads support_loads(int g, bool use_dynamic) const {
     const GearModel& gm = sys.gears[g];
@@ -86,18 +83,8 @@ struct Simulation::Impl {
     double mo[2] = {gm.load_moment[0], gm.load_moment[1]};
     if (use_dynamic) add_dynamic_support_load(g, f, mo);
     const BearingLoads bl = split_bearing_loads(gm, f, mo);
-    SupportLoads s;
-    s.left = std::hypot(bl.left[0], bl.left[1]);
-    s.right = std::hypot(bl.right[0], bl.right[1]);
-    s.axial = bl.axial;
-    if (!use_dynamic) {
-      s.left_angle = std::atan2(bl.left[1], bl.left[0]);
-      s.right_angle = std::atan2(bl.right[1], bl.right[0]);
-    } else {
-      if (s.left > 0) s.left_cs[0] = bl.left[0] / s.left, s.left_cs[1] = bl.left[1] / s.left;
-      if (s.right > 0) s.right_cs[0] = bl.right[0] / s.right, s.right_cs[1] = bl.right[1] / s.right;
-    }
-    return s;
+    return {std::hypot(bl.left[0], bl.left[1]), std::atan2(bl.left[1], bl.left[0]), std::hypot(bl.right[0], bl.right[1]),
+            std::atan2(bl.right[1], bl.right[0]), bl.axial};
   }
   // The static loads depend only on the case and the condition: computed once (the same arithmetic as
   // support_loads(g, false), so the same bits).
@@ -125,20 +112,13 @@ struct Simulation::Impl {
       const double shaft_rpm = r_in * gm.speed_ratio;
       BearingCoefficients cL, cR, cT;
       auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
-      if (use_dynamic)
-        src[g][0]->evaluate_direction(shaft_rpm, ld.left, ld.left_cs[0], ld.left_cs[1], cL);
-      else
-        src[g][0]->evaluate(shaft_rpm, ld.left, ld.left_angle, cL);
+      src[g][0]->evaluate(shaft_rpm, ld.left, ld.left_angle, cL);
       // Both journals of the same definition at the same load: the same values.
-      if (opt.reuse_coefficients && same_journals[g] && same(ld.left, ld.right) && same(ld.left_angle, ld.right_angle) &&
-          same(ld.left_cs[0], ld.right_cs[0]) && same(ld.left_cs[1], ld.right_cs[1])) {
+      if (opt.reuse_coefficients && same_journals[g] && same(ld.left, ld.right) && same(ld.left_angle, ld.right_angle)) {
         cR = cL;
         stats.coefficient_updates += 2;
       } else {
-        if (use_dynamic)
-          src[g][1]->evaluate_direction(shaft_rpm, ld.right, ld.right_cs[0], ld.right_cs[1], cR);
-        else
-          src[g][1]->evaluate(shaft_rpm, ld.right, ld.right_angle, cR);
+        src[g][1]->evaluate(shaft_rpm, ld.right, ld.right_angle, cR);
         stats.coefficient_updates += 3;
       }
       src[g][2]->evaluate(shaft_rpm, ld.axial, 0.0, cT);
