@@ -258,10 +258,10 @@ READERS = {
     "waterfall_F24.csv": lambda path: read_spectra(path, 3.0),
 }
 
-FIGURES = [
-    ("fig5", ["bifurcation.csv"], _fig5),
+FIGURES = [  # measured (docs/performance/reproduce.md): the 3-D waterfalls ~3.5 s each, fig5 1.6 s, the rest < 1 s
     ("fig10", ["waterfall_F24.csv"], _fig10),
     ("fig6", ["waterfall_y4.csv"], _fig6),
+    ("fig5", ["bifurcation.csv"], _fig5),
     ("fig8", ["time_signals_y4_condition1.csv"], _fig8),
     ("fig9", ["statistics.csv"], _fig9),
     ("fig11", ["statistics.csv"], _fig11),
