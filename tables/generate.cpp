@@ -274,7 +274,57 @@ Table empty_table(const ResolvedRequest& r, const TableRequest& req) {
   return t;
 }
 
+// Fills row j of t from a row object (row_json's layout); false if it does not fit t.
+bool fill_row(const Json& row, int r, Table& t) {
+  const int ns = t.n_speed(), nq = static_cast<int>(t.values.size());
+  if (r < 0 || r >= t.n_load() || row.at("load_n").get<double>() != t.load_n[r]) return false;
+  const Json &conv = row.at("converged"), &res = row.at("residual"), &vals = row.at("values");
+  if (static_cast<int>(conv.size()) != ns || static_cast<int>(res.size()) != ns || static_cast<int>(vals.size()) != nq)
+    return false;
+  for (int q = 0; q < nq; ++q)
+    if (static_cast<int>(vals.at(q).size()) != ns) return false;
+  for (int i = 0; i < ns; ++i) {
+    t.converged[t.point(i, r)] = conv.at(i).get<bool>();
+    t.residual[t.point(i, r)] = res.at(i).get<double>();
+    for (int q = 0; q < nq; ++q) t.values[q][t.point(i, r)] = vals.at(q).at(i).get<double>();
+  }
+  return true;
+}
+
+constexpr const char* kRowFormat = "bullgear-table-row";
+
 }  // namespace
+
+Json compute_table_row(const TableRequest& request, const GenerateOptions& options, const ResolvedRequest& r, int row) {
+  const Solver solver = make_solver(request, options, r.kind);
+  Table t = empty_table(r, request);
+  if (row < 0 || row >= t.n_load()) throw std::logic_error("compute_table_row: row out of range");
+  solve_row(solver, t.speed_rpm, t.load_n[row], [&](int i, PointOut& p) {
+    const int k = t.point(i, row);
+    t.converged[k] = p.converged;
+    t.residual[k] = p.residual;
+    for (size_t q = 0; q < t.values.size(); ++q) t.values[q][k] = p.values[q];
+    if (options.on_point) options.on_point();
+  });
+  Json j{{"format", kRowFormat}, {"version", 1}, {"table", t.bearing_name}, {"input_hash", r.input_hash}, {"row", row},
+         {"data", row_json(t, row)}};
+  add_checksum(j);
+  return j;
+}
+
+bool restore_table_row(const Json& unit, const std::string& source, int row, Table& t) {
+  try {
+    verify_checksum(unit, source, true);
+    if (unit.at("format") != kRowFormat || unit.at("version") != 1 || unit.at("input_hash") != t.provenance.input_hash ||
+        unit.at("row").get<int>() != row)
+      return false;
+    return fill_row(unit.at("data"), row, t);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+Table empty_table_for(const ResolvedRequest& r, const TableRequest& request) { return empty_table(r, request); }
 
 int default_count(double from, double to) {
   const int n = static_cast<int>(std::ceil(kDefaultPointsPerDecade * std::log10(to / from) - 1e-9)) + 1;

@@ -84,6 +84,16 @@ ResolvedRequest resolve_request(const TableRequest& request, const GenerateOptio
 // converge is recorded as such (converged = false) and counted, never hidden.
 GenerateResult generate_table(const TableRequest& request, const GenerateOptions& options);
 
+// One load row as a work unit of its own (tables/placed.hpp, docs/scale-out.md): the row solved
+// exactly as generate_table solves it (warm-started along the row only, so a row does not depend on
+// the others) and returned as a self-contained, checksummed document (every number in shortest
+// round-trip form), and the inverse: fills row `row` of t (an empty_table_for of the same request)
+// from such a document; false if it is unreadable or of another table (input hash) or row.
+Json compute_table_row(const TableRequest& request, const GenerateOptions& options, const ResolvedRequest& r, int row);
+bool restore_table_row(const Json& unit, const std::string& source, int row, Table& t);
+// The table of a resolved request with every point unset (its axes, options and input hash set).
+Table empty_table_for(const ResolvedRequest& r, const TableRequest& request);
+
 // Computes the table in memory (no files; threads as in options). Exposed for tests and benchmarks.
 Table compute_table(const TableRequest& request, const GenerateOptions& options);
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,11 @@
 #include "gear_dyn/table_binding.hpp"
 #include "tables/format.hpp"
 #include "tables/generate.hpp"
+#include "tables/placed.hpp"
 #include "tools/bullgear/command.hpp"
 #include "tools/bullgear/options.hpp"
 #include "tools/bullgear/output.hpp"
+#include "tools/bullgear/placement.hpp"
 
 namespace bullgear::cli {
 namespace {
@@ -37,6 +40,13 @@ void report(const tables::GenerateResult& r, bool quiet) {
                r.non_converged ? (", " + std::to_string(r.non_converged) + " NOT converged").c_str() : "", r.seconds);
 }
 
+// Load rows of the tables that will be generated (the progress bar's length; reused tables have none).
+size_t rows_to_compute(const std::vector<tables::PlacedTable>& placed, const tables::GenerateOptions& g) {
+  size_t n = 0;
+  for (const auto& p : placed) n += tables::resolve_request(p.request, g).load_n.size();
+  return n;
+}
+
 int run(const std::vector<std::string>& args) {
   Options opt("tables",
               "(--bearing FILE.json --speeds FROM:TO[:N] --loads FROM:TO[:N] --out FILE | --case CASE.json [--out DIR]) "
@@ -54,7 +64,14 @@ int run(const std::vector<std::string>& args) {
       .value("csv", "FILE", "", "", "also export the table as CSV (--bearing only)")
       .value("threads", "N", "", "0", "worker threads (0 = all cores)")
       .flag("quiet", "no progress bar or per-table messages");
+  declare_shard_option(opt);
   if (!opt.parse(args)) return kExitOk;
+  // Under mpirun with several ranks, with --shard or in a merge the load rows are work units placed
+  // by dist/ (tables/placed.hpp, docs/scale-out.md); otherwise the tables are generated here.
+  const Placement place(opt);
+  if (place.sharded() && !opt.given("case"))
+    throw InputError("--shard", "needs --case (a shard writes its rows into the --out directory; a single --bearing "
+                                "table can be spread over MPI ranks instead)");
   if (opt.given("case")) {
     if (opt.given("out")) check_output_dir_option(opt, "out");
   } else {
@@ -64,7 +81,7 @@ int run(const std::vector<std::string>& args) {
 
   tables::GenerateOptions g;
   g.threads = opt.integer("threads", 0, 1024);
-  g.quiet = opt.flag_set("quiet");
+  g.quiet = opt.flag_set("quiet") || place.quiet();
   Json summary{{"tables", Json::array()}};
   int non_converged = 0;
 
@@ -74,20 +91,44 @@ int run(const std::vector<std::string>& args) {
     const std::string path = opt.str("case");
     const gear_dyn::Case c = gear_dyn::load_case(path);
     g.output_dir = opt.given("out") ? opt.str("out") : "results/tables";
-    ensure_directory(g.output_dir);
-    const OutputLock lock(directory_lock_path(g.output_dir), "--out " + g.output_dir);
-    remove_stale_temporaries(g.output_dir);
+    std::unique_ptr<OutputLock> lock;
+    if (place.writes()) {
+      ensure_directory(g.output_dir);
+      lock = std::make_unique<OutputLock>(directory_lock_path(g.output_dir), "--out " + g.output_dir);
+      remove_stale_temporaries(g.output_dir);
+    }
     std::map<std::string, std::string> file_owner;  // table file -> bearing definition (collisions)
+    std::vector<tables::PlacedTable> placed;
     for (const tables::TableRequest& q : gear_dyn::table_requests(c)) {
       const std::string file = tables::table_path(g.output_dir, q);
       if (auto it = file_owner.find(file); it != file_owner.end() && it->second != q.bearing.dump())
         throw InputError("bearings", "two different bearings are both named \"" + q.name + "\" (their tables would share " +
                                          file + "): give them distinct names");
       file_owner[file] = q.bearing.dump();
+      if (place.runner()) {
+        placed.push_back({q, file});
+        continue;
+      }
       const tables::GenerateResult res = tables::generate_table(q, g);
       report(res, g.quiet);
       summary["tables"].push_back(result_json(res, q));
       non_converged += res.non_converged;
+    }
+    if (place.runner()) {
+      const std::string checkpoint = (std::filesystem::path(g.output_dir) / "checkpoint").string();
+      Progress progress("tables", static_cast<long>(rows_to_compute(placed, g)), g.quiet);
+      const auto results = tables::generate_tables_placed(placed, g, *place.runner(), checkpoint, &progress);
+      progress.finish();
+      if (!place.assembles()) {  // an MPI worker (rank 0 writes) or a shard (bullgear merge assembles)
+        place.finish_shard(g.output_dir, "tables", args);
+        if (place.sharded()) std::fprintf(stderr, "bullgear tables: %s written to %s\n", place.describe().c_str(), g.output_dir.c_str());
+        return kExitOk;
+      }
+      for (size_t i = 0; i < results.size(); ++i) {
+        report(results[i], g.quiet);
+        summary["tables"].push_back(result_json(results[i], placed[i].request));
+        non_converged += results[i].non_converged;
+      }
     }
   } else {
     for (const char* o : {"bearing", "speeds", "loads", "out"})
@@ -118,9 +159,20 @@ int run(const std::vector<std::string>& args) {
       throw InputError(bearing_file, e.what());
     }
     const std::filesystem::path out_file(g.output_path);
-    if (out_file.has_parent_path()) ensure_directory(out_file.parent_path().string());
-    const OutputLock lock(file_lock_path(g.output_path), "--out " + g.output_path);
-    res = tables::generate_table(q, g);
+    std::unique_ptr<OutputLock> lock;
+    if (place.writes()) {
+      if (out_file.has_parent_path()) ensure_directory(out_file.parent_path().string());
+      lock = std::make_unique<OutputLock>(file_lock_path(g.output_path), "--out " + g.output_path);
+    }
+    if (place.runner()) {  // an MPI run: the rows over the ranks, their files in FILE.checkpoint/
+      const std::vector<tables::PlacedTable> placed{{q, g.output_path}};
+      Progress progress("table " + q.name, static_cast<long>(rows_to_compute(placed, g)), g.quiet);
+      res = tables::generate_tables_placed(placed, g, *place.runner(), g.output_path + ".checkpoint", &progress).at(0);
+      progress.finish();
+      if (!place.assembles()) return kExitOk;
+    } else {
+      res = tables::generate_table(q, g);
+    }
     report(res, g.quiet);
     if (opt.given("csv")) write_file_atomic(opt.str("csv"), tables::table_to_csv(tables::read_table(res.path)));
     summary["tables"].push_back(result_json(res, q));

@@ -4,6 +4,7 @@
 #include <thread>
 #include <cstdio>
 #include <exception>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,9 +79,10 @@ static int dispatch(int argc, char** argv) {
   for (const auto& c : registry()) {
     if (c.name != args[0]) continue;
     bullgear::install_interrupt_handlers();
-    // Under mpirun, only whatif and sweep spread their units over the ranks (docs/scale-out.md);
-    // any other command runs on rank 0 as it would alone, and the other ranks leave at once.
-    if (bullgear::dist::ranks() > 1 && c.name != "whatif" && c.name != "sweep" && !reports()) return kExitOk;
+    // Under mpirun, only these commands spread their units over the ranks (docs/scale-out.md); any
+    // other command runs on rank 0 as it would alone, and the other ranks leave at once.
+    static const std::set<std::string> spread = {"whatif", "sweep", "tables"};
+    if (bullgear::dist::ranks() > 1 && !spread.count(c.name) && !reports()) return kExitOk;
     try {
       return leave(c.run(std::vector<std::string>(args.begin() + 1, args.end())));
     } catch (const bullgear::dist::Stopped& e) {  // a worker rank told by rank 0 to stop: rank 0 reports
