@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -52,6 +53,14 @@ Run sh(const std::string& cmd) {
 }
 
 Run bullgear(const std::string& args) { return sh(kExe + " " + args); }
+
+// As sh, with stdout kept in `out`.
+Run sh_to(const std::string& cmd, const fs::path& out) {
+  const fs::path err = root() / "stderr.txt";
+  fs::create_directories(root());
+  const int status = std::system((cmd + " > " + out.string() + " 2> " + err.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", slurp(err)};
+}
 
 #ifdef BULLGEAR_TEST_MPI
 // mpirun as CI runs it: as root (allowed explicitly), more ranks than cores.
@@ -136,7 +145,77 @@ const fs::path& serial_sweep() {
   return out;
 }
 
+// Tables: every bearing of the gear pair at the default density (2 tables, 19 load rows, < 1 s).
+const std::string kTables = "tables --case " + kCase + " --quiet";
+// One table of 12 load rows, a few seconds: long enough to be killed mid-way.
+const std::string kBigTable = "tables --bearing " + std::string(BULLGEAR_SOURCE_DIR) +
+                              "/cases/bearings/igc_bull_journal.json --speeds 1000:5000:8 --loads 500:20000:12 --quiet";
+
+const fs::path& serial_tables() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("tables_serial");
+    const Run r = bullgear(kTables + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// A table file with its creation time and the checksum that covers it blanked (provenance: when it
+// was run); every other byte is compared.
+std::string table_text(const fs::path& f) {
+  static const std::regex created("\"created_utc\":\"[^\"]*\""), sum("\"checksum\": *\"[0-9a-f]*\"");
+  return std::regex_replace(std::regex_replace(slurp(f), created, "\"created_utc\":\"\""), sum, "\"checksum\":\"\"");
+}
+
+// Every table of directory a is in b with the same bytes, and b holds no other file but the lock.
+void check_same_tables(const fs::path& a, const fs::path& b) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    if (e.path().extension() != ".json") continue;
+    const fs::path other = b / e.path().filename();
+    INFO(other.string());
+    REQUIRE(fs::exists(other));
+    CHECK(first_difference(table_text(e.path()), table_text(other)) == "");
+    ++n;
+  }
+  CHECK(n == 2);
+  CHECK_FALSE(fs::exists(b / "checkpoint"));  // the row files are removed once their table is written
+}
+
 }  // namespace
+
+TEST_CASE("tables --shard K/3 + merge = the serial tables, byte for byte") {
+  const fs::path& serial = serial_tables();
+  std::string dirs;
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path d = scratch("tables_shard" + std::to_string(k));
+    const Run r = bullgear(kTables + " --shard " + std::to_string(k) + "/3 --out " + d.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    CHECK(fs::exists(d / "shard.json"));
+    CHECK(fs::exists(d / "checkpoint"));
+    for (const auto& e : fs::directory_iterator(d)) {  // no table, only rows and the manifest
+      const bool table = e.path().extension() == ".json" && e.path().filename() != "shard.json";
+      CHECK_MESSAGE(!table, e.path().string());
+    }
+    dirs += " " + d.string();
+  }
+  const fs::path merged = scratch("tables_merged");
+  const Run m = bullgear("merge" + dirs + " --out " + merged.string());
+  REQUIRE_MESSAGE(m.code == 0, m.err);
+  check_same_tables(serial, merged);
+  // A shard whose row files are gone: merge names the missing unit (exit 2), writes no table.
+  const fs::path d1 = root() / "tables_shard1" / "checkpoint";
+  fs::remove(*fs::directory_iterator(d1));
+  const fs::path broken = scratch("tables_merged_broken");
+  const Run b = bullgear("merge" + dirs + " --out " + broken.string());
+  CHECK(b.code == 2);
+  CHECK_MESSAGE(b.err.find("missing: unit 'table ") != std::string::npos, b.err);
+  // --shard needs a directory (--case).
+  const Run e = bullgear(kBigTable + " --shard 1/2 --out " + (root() / "x.table.json").string());
+  CHECK(e.code == 2);
+  CHECK_MESSAGE(e.err.find("--shard") != std::string::npos, e.err);
+}
 
 TEST_CASE("whatif --shard K/3 + merge = the serial run, byte for byte") {
   const fs::path& serial = serial_whatif();
@@ -220,6 +299,16 @@ TEST_CASE("mpirun -n 1, 2, 3: whatif and sweep give the serial result byte for b
     r = sh(mpirun(n) + kSweep + " --threads 1 --out " + s.string());
     REQUIRE_MESSAGE(r.code == 0, r.err);
     check_same_sweep(serial_sweep(), s);
+  }
+}
+
+TEST_CASE("mpirun -n 1, 2, 3: tables give the serial tables byte for byte") {
+  for (int n : {1, 2, 3}) {
+    INFO("ranks: " << n);
+    const fs::path t = scratch("tables_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + kTables + " --threads 1 --out " + t.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_tables(serial_tables(), t);
   }
 }
 
@@ -349,4 +438,48 @@ TEST_CASE("an MPI sweep killed mid-way resumes with another rank count to the se
   REQUIRE_MESSAGE(r.code == 0, r.err);
   check_same_sweep(serial_sweep(), out);
 }
+TEST_CASE("an MPI table killed mid-way resumes on another rank count: the rows done are kept") {
+  const fs::path dir = scratch("table_mpi_kill");
+  fs::create_directories(dir);
+  const fs::path serial = dir / "serial.table.json", out = dir / "mpi.table.json";
+  const fs::path cp = dir / "mpi.table.json.checkpoint";
+  REQUIRE(bullgear(kBigTable + " --threads 1 --out " + serial.string()).code == 0);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const std::string cmd = mpirun(2) + kBigTable + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  auto rows = [&] {
+    int n = 0;
+    if (fs::exists(cp))
+      for (const auto& e : fs::directory_iterator(cp)) n += e.path().filename().string().find(".row_") != std::string::npos &&
+                                                            e.path().extension() == ".json";
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (rows() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(-pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  // The ranks are not mpirun's process group: wait until they are gone (rank 0 holds the output lock).
+  while ((rank_pid(0, out.string()) || rank_pid(1, out.string())) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const int before = rows();
+  REQUIRE(before >= 3);
+  CHECK(before < 12);  // killed mid-way: the test must exercise a resume
+  REQUIRE_FALSE(fs::exists(out));
+  const fs::path summary = dir / "resumed.json";
+  const Run r = sh_to(mpirun(3) + kBigTable + " --threads 1 --out " + out.string(), summary);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(first_difference(table_text(serial), table_text(out)) == "");
+  const Json j = Json::parse(slurp(summary));
+  CHECK(j["tables"][0]["resumed_rows"].get<int>() == before);  // kept, not recomputed
+  CHECK_FALSE(fs::exists(cp));
+}
+
 #endif
