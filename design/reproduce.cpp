@@ -19,6 +19,7 @@
 #include "gear_dyn/sweep_simulation.hpp"
 #include "gear_dyn/table_binding.hpp"
 #include "tables/generate.hpp"
+#include "tables/placed.hpp"
 
 namespace bullgear::design {
 namespace {
@@ -40,16 +41,31 @@ Json paper_statements() {
 
 // The case's table requests (gear_dyn::table_requests: the names and ranges the runtime looks for),
 // so that an existing table with the same input hash is reused.
+// With a runner, the load rows of every table are its units (tables/placed.hpp), their files in
+// checkpoint_dir; a process that does not assemble gets no entries.
 std::vector<ReproduceTableEntry> build_tables(const gear_dyn::Case& c, const std::string& dir, int threads, bool quiet,
-                                              double& seconds) {
+                                              double& seconds, UnitRunner* runner, const std::string& checkpoint_dir) {
   std::vector<ReproduceTableEntry> entries;
   const auto t0 = Clock::now();
   tables::GenerateOptions g;
   g.threads = threads;
   g.quiet = quiet;
   g.output_dir = dir;
-  for (const tables::TableRequest& q : gear_dyn::table_requests(c)) {
-    const tables::GenerateResult res = tables::generate_table(q, g);
+  const std::vector<tables::TableRequest> requests = gear_dyn::table_requests(c);
+  std::vector<tables::GenerateResult> placed;
+  if (runner) {
+    std::vector<tables::PlacedTable> all;
+    for (const auto& q : requests) all.push_back({q, tables::table_path(dir, q)});
+    long rows = 0;
+    for (const auto& q : requests) rows += static_cast<long>(tables::resolve_request(q, g).load_n.size());
+    Progress progress("reproduce tables", rows, quiet);
+    placed = tables::generate_tables_placed(all, g, *runner, checkpoint_dir, &progress);
+    progress.finish();
+    if (!runner->assembles()) return entries;
+  }
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const tables::TableRequest& q = requests[i];
+    const tables::GenerateResult res = runner ? placed[i] : tables::generate_table(q, g);
     for (const auto& w : res.warnings) std::fprintf(stderr, "bullgear reproduce: warning: %s\n", w.c_str());
     if (!quiet)
       std::fprintf(stderr, "table %s: %s, %d points, %.1f s\n", res.path.c_str(), res.reused ? "reused" : "generated",
@@ -180,11 +196,16 @@ ReproduceResult run_reproduce(const ReproduceOptions& o) {
   for (const auto& cond : c->conditions) r.conditions.push_back(cond.name);
   if (r.conditions.empty()) throw InputError(c->source, "the case defines no conditions");
   r.outputs = {"y4", "F24"};
-  r.lock = lock_output_directory(out);
+  UnitRunner* runner = o.runner;
+  const bool writes = !runner || runner->writes();
+  const bool quiet = o.quiet || !writes;  // MPI workers show nothing
+  if (writes) r.lock = lock_output_directory(out);
 
   // 1. Tables.
-  r.tables = build_tables(*c, sim.tables_dir, s.threads, o.quiet, r.tables_s);
-  gear_dyn::check_sweep_inputs(*c, r.conditions, sim, r.outputs);
+  r.tables = build_tables(*c, sim.tables_dir, s.threads, quiet, r.tables_s, runner, (fs::path(out) / "checkpoint").string());
+  // On a worker the tables may not be written yet (rank 0 writes them after the last row); the
+  // sweep units below read them only once rank 0 hands them out, after it has checked them here.
+  if (writes) gear_dyn::check_sweep_inputs(*c, r.conditions, sim, r.outputs);
 
   // 2. Sweeps: every condition upwards, in parallel.
   s.direction = gear_dyn::SweepDirection::up;
@@ -197,7 +218,9 @@ ReproduceResult run_reproduce(const ReproduceOptions& o) {
   const auto t_sweeps = Clock::now();
   {
     Progress progress("reproduce", static_cast<long>(gear_dyn::sweep_speeds(s, s.direction).size() * r.conditions.size()),
-                      o.quiet);
+                      quiet);
+    s.runner = runner;
+    if (runner) runner->set_progress(&progress);
     try {
       r.sweep = gear_dyn::run_sweeps(gear_dyn::simulation_factory(c, sim, r.outputs), r.conditions, s, &progress);
     } catch (const InputError& e) {
@@ -205,7 +228,13 @@ ReproduceResult run_reproduce(const ReproduceOptions& o) {
         throw InputError(e.field(), std::string(e.what()).substr(e.field().size() + 2) + " (use --fresh)");
       throw;
     }
+    if (runner) runner->set_progress(nullptr);
     progress.finish();
+  }
+  s.runner = nullptr;  // the options as run, kept in the result, must not refer to the runner
+  if (runner && !runner->assembles()) {
+    r.assembled = false;
+    return r;
   }
   for (const auto& seg : r.sweep.segments)
     for (const auto& w : seg.warnings) std::fprintf(stderr, "bullgear reproduce: warning: %s\n", w.c_str());

@@ -11,6 +11,7 @@
 
 #include "common/json_reader.hpp"
 #include "common/output_lock.hpp"
+#include "common/unit_runner.hpp"
 #include "gear_dyn/campbell.hpp"
 #include "gear_dyn/case.hpp"
 #include "gear_dyn/simulation.hpp"
@@ -34,6 +35,11 @@ struct ReproduceOptions {
   // 64 recorded mesh periods, 64 Newmark steps per mesh period, all cores.
   gear_dyn::SweepOptions sweep;
   gear_dyn::SimulationOptions simulation;  // tables_dir is replaced by the resolved tables directory
+  // Where the units run (dist/: MPI ranks; docs/scale-out.md); null = this process's threads. Units:
+  // the tables' load rows, then the conditions' sweep segments, each through its checkpoint file
+  // (<out>/checkpoint), so the result does not depend on where a unit ran. Only a process whose
+  // runner writes() locks and writes; one that does not assemble() returns before the modes.
+  UnitRunner* runner = nullptr;
 
   // The options with the coarse settings of `--quick` (step 250 r/min, 40 (80) transient and 16
   // recorded periods, 32 steps per period) and quick = true.
@@ -68,6 +74,9 @@ struct ReproduceResult {
   // The output directory's lock (one writer per directory), held from the start of the run until the
   // result (and every copy of this pointer) is destroyed, so that the writers run under it.
   std::shared_ptr<const OutputLock> lock;
+  // false on a process whose runner does not assemble (an MPI worker): only the units were computed
+  // here, nothing is to be written.
+  bool assembled = true;
 };
 
 // Builds or reuses the tables, runs the sweeps (resuming from out_dir/checkpoint unless fresh) and

@@ -30,6 +30,12 @@ namespace bullgear::dist {
 namespace {
 
 enum Tag : int { kRequest = 1, kAssign = 2, kFile = 3, kDone = 4, kFail = 5 };
+// A process calls run() several times (reproduce: the table rows, then the sweeps; optimize: every
+// evaluation), and a worker that has finished one run may already ask for units of the next while
+// rank 0 still serves the others in the current one. The wire tags therefore carry the run's
+// parity (a worker is never more than one run ahead: it cannot finish a run rank 0 has not
+// entered), and rank 0 takes a worker's messages in order, stopping at the first of the next run.
+constexpr int kRunTagStride = 16;
 constexpr int kStop = -1;   // no unit left: the slot ends normally
 constexpr int kAbort = -2;  // the run stops (a unit failed, or an interrupt): third field = exit code
 
@@ -67,6 +73,7 @@ class MpiRunner : public UnitRunner {
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
   }
   void run(const std::vector<std::string>& names, int threads, const std::function<void(size_t)>& work) override {
+    ++run_;
     if (rank_ == 0)
       master(names, threads, work);
     else
@@ -143,10 +150,18 @@ class MpiRunner : public UnitRunner {
     std::map<int, int> slots, stopped;  // per worker rank: its compute slots, slots told to stop
     int finished_workers = 0;
     bool reported_interrupt = false;
+    int turn = 0;  // the worker whose messages are looked at first (round robin, so none starves)
     while (finished_workers < size_ - 1) {
       int flag = 0;
       MPI_Status st;
-      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+      // The earliest message of each worker in turn (any tag, so a worker's messages are taken in the
+      // order it sent them); one of the next run stays queued until that run.
+      for (int i = 0; i < size_ - 1 && !flag; ++i) {
+        const int src = 1 + (turn + i) % (size_ - 1);
+        MPI_Iprobe(src, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+        if (flag && (st.MPI_TAG < wire(kRequest) || st.MPI_TAG > wire(kFail))) flag = 0;
+      }
+      turn = (turn + 1) % std::max(1, size_ - 1);
       if (!flag) {
         if (interrupt_requested() && !reported_interrupt) {
           reported_interrupt = true;
@@ -156,9 +171,9 @@ class MpiRunner : public UnitRunner {
         continue;
       }
       const int r = st.MPI_SOURCE;
-      if (st.MPI_TAG == kRequest) {
+      if (st.MPI_TAG == wire(kRequest)) {
         int req[2];
-        MPI_Recv(req, 2, MPI_INT, r, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Recv(req, 2, MPI_INT, r, wire(kRequest), MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         slots[r] = req[1];
         int reply[3] = {req[0], kStop, 0};
         {
@@ -174,27 +189,25 @@ class MpiRunner : public UnitRunner {
             reply[2] = 128 + interrupt_signal();
           }
         }
-        MPI_Send(reply, 3, MPI_INT, r, kAssign, MPI_COMM_WORLD);
+        MPI_Send(reply, 3, MPI_INT, r, wire(kAssign), MPI_COMM_WORLD);
         if (reply[1] < 0 && ++stopped[r] == slots[r]) ++finished_workers;
-      } else if (st.MPI_TAG == kFile) {
+      } else if (st.MPI_TAG == wire(kFile)) {
         const std::string msg = recv_bytes(st);
         const size_t z = msg.find('\0');
         write_file_atomic(msg.substr(0, z), msg.substr(z + 1));
         if (progress_) progress_->advance();
-      } else if (st.MPI_TAG == kDone) {
+      } else if (st.MPI_TAG == wire(kDone)) {
         int k = 0;
-        MPI_Recv(&k, 1, MPI_INT, r, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Recv(&k, 1, MPI_INT, r, wire(kDone), MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         std::lock_guard<std::mutex> lock(m);
         in_flight[r].erase(static_cast<size_t>(k));
-      } else if (st.MPI_TAG == kFail) {
+      } else if (st.MPI_TAG == wire(kFail)) {
         const std::string msg = recv_bytes(st);
         const size_t z1 = msg.find('\0'), z2 = msg.find('\0', z1 + 1);
         const size_t k = std::stoul(msg.substr(0, z1));
         std::lock_guard<std::mutex> lock(m);
         in_flight[r].erase(k);
         fail(k, r, msg[z1 + 1], msg.substr(z2 + 1), nullptr);
-      } else {
-        (void)recv_bytes(st);  // not ours: drop it
       }
     }
     for (auto& t : pool) t.join();
@@ -276,22 +289,22 @@ class MpiRunner : public UnitRunner {
       for (const auto& [tag, payload] : out) {
         if (tag == kDone) {
           int k = std::stoi(payload);
-          MPI_Send(&k, 1, MPI_INT, 0, kDone, MPI_COMM_WORLD);
+          MPI_Send(&k, 1, MPI_INT, 0, wire(kDone), MPI_COMM_WORLD);
         } else {
-          send_bytes(payload, 0, tag);
+          send_bytes(payload, 0, wire(tag));
         }
       }
       for (int i : requests) {
         int req[2] = {i, t};
-        MPI_Send(req, 2, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+        MPI_Send(req, 2, MPI_INT, 0, wire(kRequest), MPI_COMM_WORLD);
       }
       if (all_stopped && out.empty()) break;
       int flag = 0;
       MPI_Status st;
-      MPI_Iprobe(0, kAssign, MPI_COMM_WORLD, &flag, &st);
+      MPI_Iprobe(0, wire(kAssign), MPI_COMM_WORLD, &flag, &st);
       if (flag) {
         int reply[3];
-        MPI_Recv(reply, 3, MPI_INT, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Recv(reply, 3, MPI_INT, 0, wire(kAssign), MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         std::lock_guard<std::mutex> lock(mutex_);
         if (reply[1] >= 0) {
           state[static_cast<size_t>(reply[0])] = S::assigned;
@@ -309,8 +322,11 @@ class MpiRunner : public UnitRunner {
     if (abort_code) throw Stopped(abort_code, "stopped by rank 0");
   }
 
+  int wire(int tag) const { return tag + kRunTagStride * (run_ % 2); }
+
   Progress* progress_ = nullptr;
   int rank_ = 0, size_ = 1;
+  long run_ = 0;  // run() calls so far (the same on every rank: run is a collective)
   std::mutex mutex_;
   std::deque<std::pair<int, std::string>> outgoing_;
 };

@@ -183,6 +183,65 @@ void check_same_tables(const fs::path& a, const fs::path& b) {
   CHECK_FALSE(fs::exists(b / "checkpoint"));  // the row files are removed once their table is written
 }
 
+// reproduce on the constant-bearing IGC case with one table bearing (the bull-gear thrust, a table
+// of 9 load rows in < 1 s): its units are the table rows, then the 3 conditions' sweeps (9 speeds of
+// the self-excited band each).
+const std::string& reproduce_case() {
+  static const std::string path = [] {
+    Json c = Json::parse(slurp(std::string(BULLGEAR_TEST_DATA) + "/igc_constant.json"));
+    c["bearings"]["bull2_thrust"] = {{"file", std::string(BULLGEAR_SOURCE_DIR) + "/cases/bearings/igc_bull_thrust.json"}};
+    fs::create_directories(root());
+    const fs::path f = root() / "reproduce_case.json";
+    std::ofstream(f) << c.dump(1);
+    return f.string();
+  }();
+  return path;
+}
+std::string reproduce_args() {
+  return "reproduce --case " + reproduce_case() + " --quick --from 2200 --to 2400 --step 25 --transient-periods 400"
+         " --steps-per-period 64 --no-plots --quiet";
+}
+
+const fs::path& serial_reproduce() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("reproduce_serial");
+    const Run r = bullgear(reproduce_args() + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// Every result file of a (tables included) has the same bytes in b; summary.json is equal apart from
+// its run times and the output directory's name in the paths (and, for a resumed b, whether a table
+// was reused: the rerun reuses the table the killed run finished).
+void check_same_reproduce(const fs::path& a, const fs::path& b, bool resumed = false) {
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    const fs::path rel = fs::relative(e.path(), a);
+    if (!e.is_regular_file() || rel.begin()->string() == "checkpoint" || rel == "summary.json") continue;
+    INFO(rel.string());
+    REQUIRE(fs::exists(b / rel));
+    if (rel.extension() == ".json" && rel.parent_path() == "tables")
+      CHECK(first_difference(table_text(e.path()), table_text(b / rel)) == "");
+    else
+      CHECK(first_difference(slurp(e.path()), slurp(b / rel)) == "");
+    ++files;
+  }
+  CHECK(files == 14);
+  auto summary = [resumed](const fs::path& d) {
+    Json j = without_timing(Json::parse(slurp(d / "summary.json")));
+    j.erase("run_time_s");
+    j.erase("provenance");
+    if (resumed)
+      for (auto& t : j["tables"]) t.erase("reused");
+    std::string t = j.dump(1);
+    for (size_t p; (p = t.find(d.string())) != std::string::npos;) t.replace(p, d.string().size(), "OUT");
+    return t;
+  };
+  CHECK(first_difference(summary(a), summary(b)) == "");
+}
+
 }  // namespace
 
 TEST_CASE("tables --shard K/3 + merge = the serial tables, byte for byte") {
@@ -309,6 +368,16 @@ TEST_CASE("mpirun -n 1, 2, 3: tables give the serial tables byte for byte") {
     const Run r = sh(mpirun(n) + kTables + " --threads 1 --out " + t.string());
     REQUIRE_MESSAGE(r.code == 0, r.err);
     check_same_tables(serial_tables(), t);
+  }
+}
+
+TEST_CASE("mpirun -n 1, 2, 3: reproduce (table rows, then the condition sweeps) gives the serial result") {
+  for (int n : {1, 2, 3}) {
+    INFO("ranks: " << n);
+    const fs::path o = scratch("reproduce_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + reproduce_args() + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_reproduce(serial_reproduce(), o);
   }
 }
 
@@ -482,4 +551,39 @@ TEST_CASE("an MPI table killed mid-way resumes on another rank count: the rows d
   CHECK_FALSE(fs::exists(cp));
 }
 
+TEST_CASE("an MPI reproduce killed in its sweeps resumes on another rank count to the serial result") {
+  const fs::path out = scratch("reproduce_mpi_kill");
+  const fs::path cp = out / "checkpoint";
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const std::string cmd = mpirun(3) + reproduce_args() + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  auto points = [&] {
+    int n = 0;
+    if (fs::exists(cp))
+      for (const auto& e : fs::directory_iterator(cp)) n += e.path().filename().string().rfind("point_", 0) == 0;
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (points() < 4 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(-pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  while ((rank_pid(0, out.string()) || rank_pid(1, out.string()) || rank_pid(2, out.string())) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const int before = points();
+  REQUIRE(before >= 4);
+  CHECK(before < 27);  // killed mid-way: the test must exercise a resume
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+  const Run r = sh(mpirun(2) + reproduce_args() + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  check_same_reproduce(serial_reproduce(), out, true);
+}
 #endif

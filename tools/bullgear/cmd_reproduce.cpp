@@ -10,6 +10,7 @@
 #include "tools/bullgear/command.hpp"
 #include "tools/bullgear/options.hpp"
 #include "tools/bullgear/output.hpp"
+#include "tools/bullgear/placement.hpp"
 #include "tools/bullgear/share.hpp"
 #include "tools/bullgear/sweep_common.hpp"
 
@@ -37,6 +38,10 @@ int run(const std::vector<std::string>& args) {
              "(docs/model.md, Supports; default: the case's own)");
   declare_sweep_options(opt, SweepDefaults{});
   if (!opt.parse(args)) return kExitOk;
+  // Under mpirun with several ranks the table rows and the condition sweeps are spread over the
+  // ranks (docs/scale-out.md); rank 0 writes everything and draws the figures. (No --shard: the
+  // sweeps need every table first; a job array runs `tables --shard` + merge, then `sweep --shard`.)
+  const Placement place(opt);
   check_output_dir_option(opt, "out", {"summary.json", "statistics.csv", "bifurcation.csv", "impact.csv"});
   if (opt.given("tables")) check_output_dir_option(opt, "tables");
 
@@ -58,8 +63,10 @@ int run(const std::vector<std::string>& args) {
   if (opt.given("support-model")) o.support_model = opt.str("support-model");
   o.fresh = opt.flag_set("fresh");
   o.quiet = opt.flag_set("quiet");
+  o.runner = place.runner();
 
   const design::ReproduceResult r = design::run_reproduce(o);
+  if (!r.assembled) return kExitOk;  // an MPI worker: rank 0 writes and reports
   const design::ReproduceWritten written = design::write_reproduce_results(r);
   design::ReproducePlotOutcome plots;
   if (!opt.flag_set("no-plots"))
