@@ -33,6 +33,11 @@ class UnitRunner {
   // Where units run on several processes, the runner advances this bar (one step per unit file) and
   // the lower layers are given none.
   virtual void set_progress(Progress* progress) { (void)progress; }
+  // After a run: the assembling process's `text` replaces every other participant's (MPI: rank 0
+  // sends it to each worker rank), so that a computation every process continues after the run
+  // (optimize: the optimiser's next step needs the evaluation's value) continues from the same
+  // value everywhere. A collective like run. In one process there is no one to tell.
+  virtual void share(std::string& text) { (void)text; }
 };
 
 }  // namespace bullgear

@@ -20,6 +20,8 @@
 #include "gear_dyn/sweep_simulation.hpp"
 #include "gear_dyn/table_binding.hpp"
 #include "common/errors.hpp"
+#include "design/variant_checkpoint.hpp"
+#include "tables/placed.hpp"
 
 namespace bullgear::design {
 
@@ -187,6 +189,7 @@ DynamicsSummary run_case_dynamics(const gear_dyn::Case& c, const DynamicsOptions
   g.quiet = true;
   g.output_dir = cache_dir;
   std::vector<std::pair<std::string, std::string>> files;  // cached path, name the simulation looks up
+  std::vector<tables::PlacedTable> placed;                 // with a runner: generated together below
   std::string set_key;
   for (tables::TableRequest req : gear_dyn::table_requests(c)) {
     if (o.table_points_speed > 0) req.n_speed = o.table_points_speed;
@@ -196,13 +199,24 @@ DynamicsSummary run_case_dynamics(const gear_dyn::Case& c, const DynamicsOptions
                                           hex_double(req.load_min_n), hex_double(req.load_max_n), req.n_speed, req.n_load}
                                          .dump());
     req.name = lookup + "_" + key.substr(0, 8);
-    files.push_back({cache.ensure(req, g), lookup});
+    if (o.runner) {
+      placed.push_back({req, tables::table_path(cache_dir, req)});
+      files.push_back({placed.back().path, lookup});
+    } else {
+      files.push_back({cache.ensure(req, g), lookup});
+    }
     set_key += key;
   }
+  UnitRunner* runner = o.runner;
+  const bool writes = !runner || runner->writes();
+  // With a runner: the rows of the tables not yet in the cache as units over the processes; only
+  // the writing process writes the tables (and the set below), after every row is done.
+  if (runner) (void)tables::generate_tables_placed(placed, g, *runner, (std::filesystem::path(cache_dir) / "checkpoint").string());
   tables::TableRequest named;
   const std::string set_dir = (std::filesystem::path(o.tables_dir) / "sets" / hash_hex(set_key).substr(0, 12)).string();
-  ensure_directory(set_dir);
+  if (writes) ensure_directory(set_dir);
   for (const auto& [cached, lookup] : files) {
+    if (!writes) break;
     named.name = lookup;
     const std::string dest = tables::table_path(set_dir, named);
     const std::string content = read_text_file(cached);
@@ -214,12 +228,37 @@ DynamicsSummary run_case_dynamics(const gear_dyn::Case& c, const DynamicsOptions
   sw.checkpoint_dir.clear();
   sw.resume = false;
   if (sw.direction == gear_dyn::SweepDirection::both) sw.direction = gear_dyn::SweepDirection::up;
+  if (runner) {
+    // The segment as a unit through its checkpoint (tag: this evaluation). A checkpoint of the same
+    // sweep of the same case (a killed run rerun) is resumed; one of anything else is replaced.
+    if (o.checkpoint_dir.empty()) throw std::logic_error("run_case_dynamics: a runner needs a checkpoint directory");
+    sw.checkpoint_dir = (std::filesystem::path(o.checkpoint_dir) / tag).string();
+    sw.identity = {{"case_hash", c.hash}, {"condition", condition}, {"outputs", o.outputs},
+                   {"steps_per_period", sim.steps_per_mesh_period}, {"tables_set", set_dir}};
+    sw.runner = runner;
+    const std::string settings = (std::filesystem::path(sw.checkpoint_dir) / "sweep_settings.json").string();
+    if (writes && std::filesystem::exists(settings)) {
+      try {
+        sw.resume = read_json_file(settings) == gear_dyn::sweep_settings_json(sw);
+      } catch (const std::exception&) {
+        sw.resume = false;  // unreadable: replaced
+      }
+    }
+  }
   const gear_dyn::SweepSystemFactory factory =
       gear_dyn::simulation_factory(std::make_shared<const gear_dyn::Case>(c), sim, o.outputs);
   const gear_dyn::SweepResult res = gear_dyn::run_sweeps(factory, {condition}, sw, nullptr);
-  if (res.segments.empty()) throw ComputationError("the sweep produced no segment");
-  DynamicsSummary d = summarise_sweep(res.segments.front(), o.outputs, sw.step_rpm, o.operating_from_rpm, o.operating_to_rpm);
-  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  DynamicsSummary d;
+  if (!runner || runner->assembles()) {
+    if (res.segments.empty()) throw ComputationError("the sweep produced no segment");
+    d = summarise_sweep(res.segments.front(), o.outputs, sw.step_rpm, o.operating_from_rpm, o.operating_to_rpm);
+    d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (runner) {  // every process continues with the assembling process's value, exactly
+    std::string text = runner->assembles() ? dynamics_exact_json(d).dump() : std::string();
+    runner->share(text);
+    if (!runner->assembles()) d = dynamics_from_exact_json(Json::parse(text));
+  }
   return d;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "design/design_result.hpp"
+#include "common/unit_runner.hpp"
 #include "gear_dyn/case.hpp"
 #include "gear_dyn/simulation.hpp"
 #include "gear_dyn/sweep.hpp"
@@ -32,6 +33,12 @@ struct DynamicsOptions {
   int table_threads = 1;                 // threads of one table generation
   int table_points_speed = 0;            // 0: the operating range's default density
   int table_points_load = 0;
+  // Where the units of one evaluation run (dist/: MPI ranks, docs/scale-out.md); null = here. With a
+  // runner the load rows of the tables to generate are units, then the sweep segment, through the
+  // checkpoint files under checkpoint_dir (required then); every process returns the summary that
+  // the assembling process computed (UnitRunner::share), so all of them continue alike.
+  UnitRunner* runner = nullptr;
+  std::string checkpoint_dir;
   // "" when valid, else "field: problem" (common/validate.hpp), the checks that need no case:
   // sweep.* and simulation.* as their validate(), outputs not empty, the operating range 0:0 or
   // 0 < from < to, table_threads [0, 1024], table points 0 or [4, 1000]. validate_dynamics_options

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
@@ -71,6 +72,8 @@ CaseOptimizeResult run_case_optimization(const Json& expanded, const CaseOptimiz
       dyn.outputs = peak_to_peak_outputs(s.objective.argument, dyn, o.dynamics.outputs.has_value());
     dyn.sweep.threads = o.threads;
     dyn.table_threads = o.threads;
+    dyn.runner = o.runner;
+    dyn.checkpoint_dir = (std::filesystem::path(o.out_dir) / "checkpoint").string();
     validate_dynamics_options(base_case, dyn);
   } else if (o.dynamics.has_sweep_settings() || o.dynamics.operating_range_rpm) {
     throw InputError("--objective", "sweep options were given but \"" + s.objective.text + "\" is a bearing-only objective");

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/unit_runner.hpp"
 #include "design/dynamics_request.hpp"
 #include "design/objectives.hpp"
 #include "design/optimize.hpp"
@@ -29,6 +30,11 @@ struct CaseOptimizeOptions {
   std::string out_dir = "optimize";      // tables of dynamic objectives go to out_dir/tables
   bool quiet = false;                    // no "evaluation N done" lines on stderr
   DynamicsRequest dynamics;              // sweep settings of a dynamic objective (none for bearing objectives)
+  // Where the units of each evaluation of a dynamic objective run (dist/: MPI ranks; docs/scale-out.md):
+  // its new tables' load rows, then its sweep, through out_dir/checkpoint. Every process runs the
+  // same optimiser on the same values (rank 0 shares each evaluation's summary), so all of them take
+  // the same steps. Null: this process.
+  UnitRunner* runner = nullptr;
   // "" when valid, else "field: problem" (common/validate.hpp): free not empty, max_evaluations
   // [1, 100000], seed [0, 2^31 - 1], x_tolerance (0, 0.5], threads [0, 256], every speeds_rpm
   // (0, inf), then DynamicsRequest's own (CLI-named) message. run_case_optimization throws it first.

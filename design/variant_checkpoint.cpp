@@ -142,6 +142,9 @@ DynamicsSummary dynamics_from(const Json& j) {
 
 }  // namespace
 
+Json dynamics_exact_json(const DynamicsSummary& d) { return dynamics_json(d); }
+DynamicsSummary dynamics_from_exact_json(const Json& j) { return dynamics_from(j); }
+
 Json variant_checkpoint_json(const VariantResult& v, const Json& identity) {
   Json sites = Json::array();
   for (const auto& s : v.design.bearings) sites.push_back(site_json(s));

@@ -17,6 +17,11 @@ Json variant_checkpoint_json(const VariantResult& v, const Json& identity);
 // checksum does not match).
 VariantResult variant_from_checkpoint(const Json& j, const Json& identity, const std::string& source);
 
+// A dynamics summary alone, exactly (the value rank 0 shares with the other ranks after an MPI
+// optimize evaluation, docs/scale-out.md).
+Json dynamics_exact_json(const DynamicsSummary& d);
+DynamicsSummary dynamics_from_exact_json(const Json& j);
+
 // "<dir>/variant_<index, 6 digits>.json"
 std::string variant_checkpoint_path(const std::string& dir, int index);
 

@@ -29,7 +29,7 @@ namespace bullgear::dist {
 
 namespace {
 
-enum Tag : int { kRequest = 1, kAssign = 2, kFile = 3, kDone = 4, kFail = 5 };
+enum Tag : int { kRequest = 1, kAssign = 2, kFile = 3, kDone = 4, kFail = 5, kShare = 6 };
 // A process calls run() several times (reproduce: the table rows, then the sweeps; optimize: every
 // evaluation), and a worker that has finished one run may already ask for units of the next while
 // rank 0 still serves the others in the current one. The wire tags therefore carry the run's
@@ -92,6 +92,23 @@ class MpiRunner : public UnitRunner {
     outgoing_.push_back({kFile, std::move(msg)});
   }
   void set_progress(Progress* progress) override { progress_ = progress; }
+  // Rank 0 sends, the workers poll for it (a blocking receive would spin a core; see the top).
+  void share(std::string& text) override {
+    if (rank_ == 0) {
+      for (int r = 1; r < size_; ++r) send_bytes(text, r, wire(kShare));
+      return;
+    }
+    for (;;) {
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(0, wire(kShare), MPI_COMM_WORLD, &flag, &st);
+      if (flag) {
+        text = recv_bytes(st);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
   bool writes() const override { return rank_ == 0; }
   bool assembles() const override { return rank_ == 0; }
 

@@ -242,6 +242,46 @@ void check_same_reproduce(const fs::path& a, const fs::path& b, bool resumed = f
   CHECK(first_difference(summary(a), summary(b)) == "");
 }
 
+// optimize with a dynamic objective: 6 evaluations, each a table of the changed pinion bearing
+// (4 rows) and a sweep of 3 speeds.
+const std::string kOptimize = "optimize --case " + kCase +
+                              " --free bearings.pinion_journal.radial_clearance_m=2.4e-5:3.6e-5 --objective peak_to_peak:y2"
+                              " --condition frozen --max-evals 6 --sweep 1000:2000:500 --transient-periods 40 --record-periods 16"
+                              " --steps-per-period 32 --table-points 4:4 --no-plots --quiet";
+
+const fs::path& serial_optimize() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("optimize_serial");
+    const Run r = bullgear(kOptimize + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// The result files byte for byte (history.csv without its last column, the evaluation's seconds),
+// optimize.json apart from its timing and provenance.
+void check_same_optimize(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"best_case.json", "comparison.csv"}) {
+    INFO(f);
+    REQUIRE(fs::exists(b / f));
+    CHECK(first_difference(slurp(a / f), slurp(b / f)) == "");
+  }
+  auto history = [](const fs::path& d) {
+    std::istringstream in(slurp(d / "history.csv"));
+    std::string out;
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  CHECK(first_difference(history(a), history(b)) == "");
+  auto report = [](const fs::path& d) {
+    Json j = without_timing(Json::parse(slurp(d / "optimize.json")));
+    j.erase("provenance");
+    return j.dump(1);
+  };
+  CHECK(first_difference(report(a), report(b)) == "");
+}
+
 }  // namespace
 
 TEST_CASE("tables --shard K/3 + merge = the serial tables, byte for byte") {
@@ -379,6 +419,34 @@ TEST_CASE("mpirun -n 1, 2, 3: reproduce (table rows, then the condition sweeps) 
     REQUIRE_MESSAGE(r.code == 0, r.err);
     check_same_reproduce(serial_reproduce(), o);
   }
+}
+
+TEST_CASE("mpirun -n 1, 2, 3: optimize (each evaluation's table rows and sweep over the ranks) = the serial run") {
+  for (int n : {1, 2, 3}) {
+    INFO("ranks: " << n);
+    const fs::path o = scratch("optimize_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + kOptimize + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_optimize(serial_optimize(), o);
+  }
+}
+
+TEST_CASE("an MPI optimize stopped after 2 evaluations resumes on another rank count from their checkpoints") {
+  // The state a kill after evaluation 2 leaves: its tables and sweep points, no later evaluation
+  // and no result files (a kill inside a table or a sweep is the cases above).
+  const fs::path out = scratch("optimize_mpi_resume");
+  Run r = sh(mpirun(2) + kOptimize + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const char* f : {"optimize.json", "history.csv", "comparison.csv", "best_case.json"}) fs::remove(out / f);
+  for (int k = 3; k <= 6; ++k) fs::remove_all(out / "checkpoint" / ("evaluation_" + std::to_string(k)));
+  std::map<std::string, fs::file_time_type> kept;
+  for (const auto& e : fs::recursive_directory_iterator(out / "checkpoint"))
+    if (e.is_regular_file()) kept[e.path().string()] = fs::last_write_time(e.path());
+  REQUIRE(kept.size() >= 2 * 3);
+  r = sh(mpirun(3) + kOptimize + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  check_same_optimize(serial_optimize(), out);
+  for (const auto& [f, t] : kept) CHECK_MESSAGE(fs::last_write_time(f) == t, f);  // resumed, not recomputed
 }
 
 TEST_CASE("an MPI whatif killed mid-way resumes on another rank count: nothing lost, nothing recomputed") {

@@ -9,6 +9,7 @@
 #include "tools/bullgear/design_options.hpp"
 #include "tools/bullgear/options.hpp"
 #include "tools/bullgear/output.hpp"
+#include "tools/bullgear/placement.hpp"
 
 namespace bullgear::cli {
 namespace {
@@ -38,6 +39,11 @@ int run(const std::vector<std::string>& args) {
   add_dynamics_options(opt);
   opt.flag("no-plots", "do not draw the PNG figures").flag("quiet", "no progress output");
   if (!opt.parse(args)) return kExitOk;
+  // Under mpirun with several ranks a dynamic objective's evaluations spread their table rows and
+  // sweep over the ranks (docs/scale-out.md: NLopt asks for one value at a time, so no batch of
+  // evaluations); rank 0 writes. A bearing-only objective has nothing to spread: rank 0 runs it alone.
+  const Placement place(opt);
+  if (!place.writes() && !design::parse_objective(opt.str("objective")).info.needs_dynamics) return kExitOk;
   check_output_dir_option(opt, "out");
 
   // Everything is parsed and checked before the first evaluation.
@@ -60,8 +66,11 @@ int run(const std::vector<std::string>& args) {
   if (opt.given("condition")) o.condition = opt.str("condition");
   if (opt.given("speeds-rpm")) o.speeds_rpm = parse_number_list("--speeds-rpm", opt.str("speeds-rpm"));
   o.dynamics = dynamics_request_from(opt);
+  o.runner = place.runner();
+  o.quiet = o.quiet || !place.writes();
 
   const design::CaseOptimizeResult cr = design::run_case_optimization(o);
+  if (!place.writes()) return kExitOk;  // an MPI worker: rank 0 writes and reports
   design::write_optimize_results(cr, out);
   const design::OptimizeSetup& s = cr.setup;
   const design::OptimizeReport& r = cr.report;

@@ -81,7 +81,7 @@ static int dispatch(int argc, char** argv) {
     bullgear::install_interrupt_handlers();
     // Under mpirun, only these commands spread their units over the ranks (docs/scale-out.md); any
     // other command runs on rank 0 as it would alone, and the other ranks leave at once.
-    static const std::set<std::string> spread = {"whatif", "sweep", "tables", "reproduce"};
+    static const std::set<std::string> spread = {"whatif", "sweep", "tables", "reproduce", "optimize"};
     if (bullgear::dist::ranks() > 1 && !spread.count(c.name) && !reports()) return kExitOk;
     try {
       return leave(c.run(std::vector<std::string>(args.begin() + 1, args.end())));
