@@ -15,7 +15,7 @@ namespace {
 
 const char* kHelp =
     "usage: bullgear merge DIR... --out DIR [--no-plots] [--quiet]\n\n"
-    "Combines the shard directories written by `bullgear whatif|sweep ... --shard K/N --out DIR_K` (every\n"
+    "Combines the shard directories written by `bullgear whatif|sweep|tables ... --shard K/N --out DIR_K` (every\n"
     "K = 1..N exactly once; a missing or duplicated shard is named) into --out, which then holds exactly\n"
     "what the same command without --shard writes. Exit 2 for a missing, duplicated, unfinished or\n"
     "foreign shard.\n";
