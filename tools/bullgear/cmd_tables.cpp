@@ -40,7 +40,8 @@ void report(const tables::GenerateResult& r, bool quiet) {
                r.non_converged ? (", " + std::to_string(r.non_converged) + " NOT converged").c_str() : "", r.seconds);
 }
 
-// Load rows of the tables that will be generated (the progress bar's length; reused tables have none).
+// Load rows of every table: the progress bar's length (under MPI it advances once per row file rank 0
+// writes; the rows of a reused table are not counted down).
 size_t rows_to_compute(const std::vector<tables::PlacedTable>& placed, const tables::GenerateOptions& g) {
   size_t n = 0;
   for (const auto& p : placed) n += tables::resolve_request(p.request, g).load_n.size();
