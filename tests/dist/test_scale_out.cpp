@@ -198,7 +198,7 @@ const std::string& reproduce_case() {
   return path;
 }
 std::string reproduce_args() {
-  return "reproduce --case " + reproduce_case() + " --quick --from 2200 --to 2400 --step 25 --transient-periods 400"
+  return "reproduce --case " + reproduce_case() + " --quick --from 2200 --to 2400 --step 25 --transient-periods 300"
          " --steps-per-period 64 --no-plots --quiet";
 }
 
@@ -411,8 +411,8 @@ TEST_CASE("mpirun -n 1, 2, 3: tables give the serial tables byte for byte") {
   }
 }
 
-TEST_CASE("mpirun -n 1, 2, 3: reproduce (table rows, then the condition sweeps) gives the serial result") {
-  for (int n : {1, 2, 3}) {
+TEST_CASE("mpirun -n 2, 3: reproduce (table rows, then the condition sweeps) gives the serial result") {
+  for (int n : {2, 3}) {  // (-n 1 is the plain run: the what-if and sweep cases above cover it)
     INFO("ranks: " << n);
     const fs::path o = scratch("reproduce_mpi" + std::to_string(n));
     const Run r = sh(mpirun(n) + reproduce_args() + " --threads 1 --out " + o.string());
@@ -503,6 +503,14 @@ pid_t rank_pid(int rank, const std::string& needle) {
   return 0;
 }
 
+// SIGKILL to mpirun's process group and at once to every rank of the run writing `needle` (the ranks
+// are not in mpirun's group: left alone they would go on computing until they notice mpirun is gone).
+void kill_job(pid_t group, const std::string& needle, int ranks) {
+  ::kill(-group, SIGKILL);
+  for (int k = 0; k < ranks; ++k)
+    if (const pid_t p = rank_pid(k, needle)) ::kill(p, SIGKILL);
+}
+
 TEST_CASE("a worker rank that dies stops the job naming its unit, and a rerun on fewer ranks resumes") {
   // Longer units than kWhatif (400 transient periods), so that rank 1 is inside one when it dies.
   std::string slow = kWhatif;
@@ -575,7 +583,7 @@ TEST_CASE("an MPI sweep killed mid-way resumes with another rank count to the se
   REQUIRE_MESSAGE(r.code == 0, r.err);
   check_same_sweep(serial_sweep(), out);
 }
-TEST_CASE("an MPI table killed mid-way resumes on another rank count: the rows done are kept") {
+TEST_CASE("an MPI table killed mid-way resumes in one process: the rows done are kept") {
   const fs::path dir = scratch("table_mpi_kill");
   fs::create_directories(dir);
   const fs::path serial = dir / "serial.table.json", out = dir / "mpi.table.json";
@@ -600,7 +608,7 @@ TEST_CASE("an MPI table killed mid-way resumes on another rank count: the rows d
   const auto t0 = std::chrono::steady_clock::now();
   while (rows() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ::kill(-pid, SIGKILL);
+  kill_job(pid, out.string(), 2);
   int status = 0;
   ::waitpid(pid, &status, 0);
   // The ranks are not mpirun's process group: wait until they are gone (rank 0 holds the output lock).
@@ -611,7 +619,8 @@ TEST_CASE("an MPI table killed mid-way resumes on another rank count: the rows d
   CHECK(before < 12);  // killed mid-way: the test must exercise a resume
   REQUIRE_FALSE(fs::exists(out));
   const fs::path summary = dir / "resumed.json";
-  const Run r = sh_to(mpirun(3) + kBigTable + " --threads 1 --out " + out.string(), summary);
+  // A plain run (one process, no mpirun) keeps the killed MPI run's rows too.
+  const Run r = sh_to(kExe + " " + kBigTable + " --threads 2 --out " + out.string(), summary);
   REQUIRE_MESSAGE(r.code == 0, r.err);
   CHECK(first_difference(table_text(serial), table_text(out)) == "");
   const Json j = Json::parse(slurp(summary));
@@ -640,7 +649,7 @@ TEST_CASE("an MPI reproduce killed in its sweeps resumes on another rank count t
   const auto t0 = std::chrono::steady_clock::now();
   while (points() < 4 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ::kill(-pid, SIGKILL);
+  kill_job(pid, out.string(), 3);
   int status = 0;
   ::waitpid(pid, &status, 0);
   while ((rank_pid(0, out.string()) || rank_pid(1, out.string()) || rank_pid(2, out.string())) &&

@@ -3,6 +3,7 @@
 // Figures 5-11 to --out and draws the figures with tools/plot_reproduction.py. The analysis and its
 // writers are design/reproduce.hpp; this file parses the options, calls them and reports.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ int run(const std::vector<std::string>& args) {
   // Under mpirun with several ranks the table rows and the condition sweeps are spread over the
   // ranks (docs/scale-out.md); rank 0 writes everything and draws the figures. (No --shard: the
   // sweeps need every table first; a job array runs `tables --shard` + merge, then `sweep --shard`.)
-  const Placement place(opt);
+  Placement place(opt);
   check_output_dir_option(opt, "out", {"summary.json", "statistics.csv", "bifurcation.csv", "impact.csv"});
   if (opt.given("tables")) check_output_dir_option(opt, "tables");
 
@@ -63,7 +64,8 @@ int run(const std::vector<std::string>& args) {
   if (opt.given("support-model")) o.support_model = opt.str("support-model");
   o.fresh = opt.flag_set("fresh");
   o.quiet = opt.flag_set("quiet");
-  o.runner = place.runner();
+  // An MPI run, or the rerun of one killed in its tables (their row files are kept, any rank count).
+  o.runner = place.runner_resuming((std::filesystem::path(o.out_dir) / "checkpoint").string(), ".row_");
 
   const design::ReproduceResult r = design::run_reproduce(o);
   if (!r.assembled) return kExitOk;  // an MPI worker: rank 0 writes and reports

@@ -69,7 +69,7 @@ int run(const std::vector<std::string>& args) {
   if (!opt.parse(args)) return kExitOk;
   // Under mpirun with several ranks, with --shard or in a merge the load rows are work units placed
   // by dist/ (tables/placed.hpp, docs/scale-out.md); otherwise the tables are generated here.
-  const Placement place(opt);
+  Placement place(opt);
   if (place.sharded() && !opt.given("case"))
     throw InputError("--shard", "needs --case (a shard writes its rows into the --out directory; a single --bearing "
                                 "table can be spread over MPI ranks instead)");
@@ -98,6 +98,8 @@ int run(const std::vector<std::string>& args) {
       lock = std::make_unique<OutputLock>(directory_lock_path(g.output_dir), "--out " + g.output_dir);
       remove_stale_temporaries(g.output_dir);
     }
+    const std::string checkpoint = (std::filesystem::path(g.output_dir) / "checkpoint").string();
+    UnitRunner* const runner = place.runner_resuming(checkpoint, ".row_");
     std::map<std::string, std::string> file_owner;  // table file -> bearing definition (collisions)
     std::vector<tables::PlacedTable> placed;
     for (const tables::TableRequest& q : gear_dyn::table_requests(c)) {
@@ -106,7 +108,7 @@ int run(const std::vector<std::string>& args) {
         throw InputError("bearings", "two different bearings are both named \"" + q.name + "\" (their tables would share " +
                                          file + "): give them distinct names");
       file_owner[file] = q.bearing.dump();
-      if (place.runner()) {
+      if (runner) {
         placed.push_back({q, file});
         continue;
       }
@@ -115,10 +117,9 @@ int run(const std::vector<std::string>& args) {
       summary["tables"].push_back(result_json(res, q));
       non_converged += res.non_converged;
     }
-    if (place.runner()) {
-      const std::string checkpoint = (std::filesystem::path(g.output_dir) / "checkpoint").string();
+    if (runner) {
       Progress progress("tables", static_cast<long>(rows_to_compute(placed, g)), g.quiet);
-      const auto results = tables::generate_tables_placed(placed, g, *place.runner(), checkpoint, &progress);
+      const auto results = tables::generate_tables_placed(placed, g, *runner, checkpoint, &progress);
       progress.finish();
       if (!place.assembles()) {  // an MPI worker (rank 0 writes) or a shard (bullgear merge assembles)
         place.finish_shard(g.output_dir, "tables", args);
@@ -165,10 +166,11 @@ int run(const std::vector<std::string>& args) {
       if (out_file.has_parent_path()) ensure_directory(out_file.parent_path().string());
       lock = std::make_unique<OutputLock>(file_lock_path(g.output_path), "--out " + g.output_path);
     }
-    if (place.runner()) {  // an MPI run: the rows over the ranks, their files in FILE.checkpoint/
+    // An MPI run (or the rerun of a killed one): the rows over the ranks, their files in FILE.checkpoint/.
+    if (UnitRunner* const runner = place.runner_resuming(g.output_path + ".checkpoint", ".row_")) {
       const std::vector<tables::PlacedTable> placed{{q, g.output_path}};
       Progress progress("table " + q.name, static_cast<long>(rows_to_compute(placed, g)), g.quiet);
-      res = tables::generate_tables_placed(placed, g, *place.runner(), g.output_path + ".checkpoint", &progress).at(0);
+      res = tables::generate_tables_placed(placed, g, *runner, g.output_path + ".checkpoint", &progress).at(0);
       progress.finish();
       if (!place.assembles()) return kExitOk;
     } else {

@@ -1,5 +1,8 @@
 #include "tools/bullgear/placement.hpp"
 
+#include <filesystem>
+
+#include "dist/local_runner.hpp"
 #include "dist/placement.hpp"
 
 namespace bullgear::cli {
@@ -18,6 +21,18 @@ Placement::Placement(const Options& opt) {
 void Placement::finish_shard(const std::string& out_dir, const std::string& command, const std::vector<std::string>& args) const {
   if (!shard_.active()) return;
   dist::write_shard_manifest(out_dir, command, args, static_cast<const dist::ShardRunner&>(*runner_));
+}
+
+UnitRunner* Placement::runner_resuming(const std::string& dir, const std::string& marker) {
+  if (runner_) return runner_.get();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return nullptr;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.path().filename().string().find(marker) != std::string::npos) {
+      if (!local_) local_ = std::make_unique<dist::LocalRunner>();
+      return local_.get();
+    }
+  return nullptr;
 }
 
 std::string Placement::describe() const {

@@ -21,6 +21,10 @@ class Placement {
  public:
   explicit Placement(const Options& opt);  // reads --shard; InputError under MPI with --shard
   UnitRunner* runner() const { return runner_.get(); }
+  // runner(), or in a plain run an in-process runner if `dir` holds a unit file whose name contains
+  // `marker` (a distributed run killed mid-way left it): a rerun with any process count, one included,
+  // then keeps those units instead of recomputing them. Null if neither.
+  UnitRunner* runner_resuming(const std::string& dir, const std::string& marker);
   bool writes() const { return !runner_ || runner_->writes(); }      // locks, checkpoints, results
   bool assembles() const { return !runner_ || runner_->assembles(); }  // final results and report
   bool quiet() const { return !writes(); }                           // MPI workers show nothing
@@ -36,6 +40,7 @@ class Placement {
  private:
   dist::ShardSpec shard_;
   std::unique_ptr<UnitRunner> runner_;
+  std::unique_ptr<UnitRunner> local_;
 };
 
 }  // namespace bullgear::cli
