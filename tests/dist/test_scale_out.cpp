@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -52,6 +53,14 @@ Run sh(const std::string& cmd) {
 }
 
 Run bullgear(const std::string& args) { return sh(kExe + " " + args); }
+
+// As sh, with stdout kept in `out`.
+Run sh_to(const std::string& cmd, const fs::path& out) {
+  const fs::path err = root() / "stderr.txt";
+  fs::create_directories(root());
+  const int status = std::system((cmd + " > " + out.string() + " 2> " + err.string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", slurp(err)};
+}
 
 #ifdef BULLGEAR_TEST_MPI
 // mpirun as CI runs it: as root (allowed explicitly), more ranks than cores.
@@ -136,7 +145,176 @@ const fs::path& serial_sweep() {
   return out;
 }
 
+// Tables: every bearing of the gear pair at the default density (2 tables, 19 load rows, < 1 s).
+const std::string kTables = "tables --case " + kCase + " --quiet";
+// One table of 12 load rows, a few seconds: long enough to be killed mid-way.
+const std::string kBigTable = "tables --bearing " + std::string(BULLGEAR_SOURCE_DIR) +
+                              "/cases/bearings/igc_bull_journal.json --speeds 1000:5000:8 --loads 500:20000:12 --quiet";
+
+const fs::path& serial_tables() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("tables_serial");
+    const Run r = bullgear(kTables + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// A table file with its creation time and the checksum that covers it blanked (provenance: when it
+// was run); every other byte is compared.
+std::string table_text(const fs::path& f) {
+  static const std::regex created("\"created_utc\":\"[^\"]*\""), sum("\"checksum\": *\"[0-9a-f]*\"");
+  return std::regex_replace(std::regex_replace(slurp(f), created, "\"created_utc\":\"\""), sum, "\"checksum\":\"\"");
+}
+
+// Every table of directory a is in b with the same bytes, and b holds no other file but the lock.
+void check_same_tables(const fs::path& a, const fs::path& b) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(a)) {
+    if (e.path().extension() != ".json") continue;
+    const fs::path other = b / e.path().filename();
+    INFO(other.string());
+    REQUIRE(fs::exists(other));
+    CHECK(first_difference(table_text(e.path()), table_text(other)) == "");
+    ++n;
+  }
+  CHECK(n == 2);
+  CHECK_FALSE(fs::exists(b / "checkpoint"));  // the row files are removed once their table is written
+}
+
+// reproduce on the constant-bearing IGC case with one table bearing (the bull-gear thrust, a table
+// of 9 load rows in < 1 s): its units are the table rows, then the 3 conditions' sweeps (9 speeds of
+// the self-excited band each).
+const std::string& reproduce_case() {
+  static const std::string path = [] {
+    Json c = Json::parse(slurp(std::string(BULLGEAR_TEST_DATA) + "/igc_constant.json"));
+    c["bearings"]["bull2_thrust"] = {{"file", std::string(BULLGEAR_SOURCE_DIR) + "/cases/bearings/igc_bull_thrust.json"}};
+    fs::create_directories(root());
+    const fs::path f = root() / "reproduce_case.json";
+    std::ofstream(f) << c.dump(1);
+    return f.string();
+  }();
+  return path;
+}
+std::string reproduce_args() {
+  return "reproduce --case " + reproduce_case() + " --quick --from 2200 --to 2400 --step 25 --transient-periods 300"
+         " --steps-per-period 64 --no-plots --quiet";
+}
+
+const fs::path& serial_reproduce() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("reproduce_serial");
+    const Run r = bullgear(reproduce_args() + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// Every result file of a (tables included) has the same bytes in b; summary.json is equal apart from
+// its run times and the output directory's name in the paths (and, for a resumed b, whether a table
+// was reused: the rerun reuses the table the killed run finished).
+void check_same_reproduce(const fs::path& a, const fs::path& b, bool resumed = false) {
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    const fs::path rel = fs::relative(e.path(), a);
+    if (!e.is_regular_file() || rel.begin()->string() == "checkpoint" || rel == "summary.json") continue;
+    INFO(rel.string());
+    REQUIRE(fs::exists(b / rel));
+    if (rel.extension() == ".json" && rel.parent_path() == "tables")
+      CHECK(first_difference(table_text(e.path()), table_text(b / rel)) == "");
+    else
+      CHECK(first_difference(slurp(e.path()), slurp(b / rel)) == "");
+    ++files;
+  }
+  CHECK(files == 14);
+  auto summary = [resumed](const fs::path& d) {
+    Json j = without_timing(Json::parse(slurp(d / "summary.json")));
+    j.erase("run_time_s");
+    j.erase("provenance");
+    if (resumed)
+      for (auto& t : j["tables"]) t.erase("reused");
+    std::string t = j.dump(1);
+    for (size_t p; (p = t.find(d.string())) != std::string::npos;) t.replace(p, d.string().size(), "OUT");
+    return t;
+  };
+  CHECK(first_difference(summary(a), summary(b)) == "");
+}
+
+// optimize with a dynamic objective: 6 evaluations, each a table of the changed pinion bearing
+// (4 rows) and a sweep of 3 speeds.
+const std::string kOptimize = "optimize --case " + kCase +
+                              " --free bearings.pinion_journal.radial_clearance_m=2.4e-5:3.6e-5 --objective peak_to_peak:y2"
+                              " --condition frozen --max-evals 6 --sweep 1000:2000:500 --transient-periods 40 --record-periods 16"
+                              " --steps-per-period 32 --table-points 4:4 --no-plots --quiet";
+
+const fs::path& serial_optimize() {
+  static const fs::path out = [] {
+    const fs::path o = scratch("optimize_serial");
+    const Run r = bullgear(kOptimize + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    return o;
+  }();
+  return out;
+}
+
+// The result files byte for byte (history.csv without its last column, the evaluation's seconds),
+// optimize.json apart from its timing and provenance.
+void check_same_optimize(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"best_case.json", "comparison.csv"}) {
+    INFO(f);
+    REQUIRE(fs::exists(b / f));
+    CHECK(first_difference(slurp(a / f), slurp(b / f)) == "");
+  }
+  auto history = [](const fs::path& d) {
+    std::istringstream in(slurp(d / "history.csv"));
+    std::string out;
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  CHECK(first_difference(history(a), history(b)) == "");
+  auto report = [](const fs::path& d) {
+    Json j = without_timing(Json::parse(slurp(d / "optimize.json")));
+    j.erase("provenance");
+    return j.dump(1);
+  };
+  CHECK(first_difference(report(a), report(b)) == "");
+}
+
 }  // namespace
+
+TEST_CASE("tables --shard K/3 + merge = the serial tables, byte for byte") {
+  const fs::path& serial = serial_tables();
+  std::string dirs;
+  for (int k = 1; k <= 3; ++k) {
+    const fs::path d = scratch("tables_shard" + std::to_string(k));
+    const Run r = bullgear(kTables + " --shard " + std::to_string(k) + "/3 --out " + d.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    CHECK(fs::exists(d / "shard.json"));
+    CHECK(fs::exists(d / "checkpoint"));
+    for (const auto& e : fs::directory_iterator(d)) {  // no table, only rows and the manifest
+      const bool table = e.path().extension() == ".json" && e.path().filename() != "shard.json";
+      CHECK_MESSAGE(!table, e.path().string());
+    }
+    dirs += " " + d.string();
+  }
+  const fs::path merged = scratch("tables_merged");
+  const Run m = bullgear("merge" + dirs + " --out " + merged.string());
+  REQUIRE_MESSAGE(m.code == 0, m.err);
+  check_same_tables(serial, merged);
+  // A shard whose row files are gone: merge names the missing unit (exit 2), writes no table.
+  const fs::path d1 = root() / "tables_shard1" / "checkpoint";
+  fs::remove(*fs::directory_iterator(d1));
+  const fs::path broken = scratch("tables_merged_broken");
+  const Run b = bullgear("merge" + dirs + " --out " + broken.string());
+  CHECK(b.code == 2);
+  CHECK_MESSAGE(b.err.find("missing: unit 'table ") != std::string::npos, b.err);
+  // --shard needs a directory (--case).
+  const Run e = bullgear(kBigTable + " --shard 1/2 --out " + (root() / "x.table.json").string());
+  CHECK(e.code == 2);
+  CHECK_MESSAGE(e.err.find("--shard") != std::string::npos, e.err);
+}
 
 TEST_CASE("whatif --shard K/3 + merge = the serial run, byte for byte") {
   const fs::path& serial = serial_whatif();
@@ -223,6 +401,54 @@ TEST_CASE("mpirun -n 1, 2, 3: whatif and sweep give the serial result byte for b
   }
 }
 
+TEST_CASE("mpirun -n 1, 2, 3: tables give the serial tables byte for byte") {
+  for (int n : {1, 2, 3}) {
+    INFO("ranks: " << n);
+    const fs::path t = scratch("tables_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + kTables + " --threads 1 --out " + t.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_tables(serial_tables(), t);
+  }
+}
+
+TEST_CASE("mpirun -n 2, 3: reproduce (table rows, then the condition sweeps) gives the serial result") {
+  for (int n : {2, 3}) {  // (-n 1 is the plain run: the what-if and sweep cases above cover it)
+    INFO("ranks: " << n);
+    const fs::path o = scratch("reproduce_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + reproduce_args() + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_reproduce(serial_reproduce(), o);
+  }
+}
+
+TEST_CASE("mpirun -n 1, 2, 3: optimize (each evaluation's table rows and sweep over the ranks) = the serial run") {
+  for (int n : {1, 2, 3}) {
+    INFO("ranks: " << n);
+    const fs::path o = scratch("optimize_mpi" + std::to_string(n));
+    const Run r = sh(mpirun(n) + kOptimize + " --threads 1 --out " + o.string());
+    REQUIRE_MESSAGE(r.code == 0, r.err);
+    check_same_optimize(serial_optimize(), o);
+  }
+}
+
+TEST_CASE("an MPI optimize stopped after 2 evaluations resumes on another rank count from their checkpoints") {
+  // The state a kill after evaluation 2 leaves: its tables and sweep points, no later evaluation
+  // and no result files (a kill inside a table or a sweep is the cases above).
+  const fs::path out = scratch("optimize_mpi_resume");
+  Run r = sh(mpirun(2) + kOptimize + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const char* f : {"optimize.json", "history.csv", "comparison.csv", "best_case.json"}) fs::remove(out / f);
+  for (int k = 3; k <= 6; ++k) fs::remove_all(out / "checkpoint" / ("evaluation_" + std::to_string(k)));
+  std::map<std::string, fs::file_time_type> kept;
+  for (const auto& e : fs::recursive_directory_iterator(out / "checkpoint"))
+    if (e.is_regular_file()) kept[e.path().string()] = fs::last_write_time(e.path());
+  REQUIRE(kept.size() >= 2 * 3);
+  r = sh(mpirun(3) + kOptimize + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  check_same_optimize(serial_optimize(), out);
+  for (const auto& [f, t] : kept) CHECK_MESSAGE(fs::last_write_time(f) == t, f);  // resumed, not recomputed
+}
+
 TEST_CASE("an MPI whatif killed mid-way resumes on another rank count: nothing lost, nothing recomputed") {
   const fs::path out = scratch("whatif_mpi_kill");
   const fs::path cp = out / "checkpoint";
@@ -275,6 +501,14 @@ pid_t rank_pid(int rank, const std::string& needle) {
       return static_cast<pid_t>(std::stol(name));
   }
   return 0;
+}
+
+// SIGKILL to mpirun's process group and at once to every rank of the run writing `needle` (the ranks
+// are not in mpirun's group: left alone they would go on computing until they notice mpirun is gone).
+void kill_job(pid_t group, const std::string& needle, int ranks) {
+  ::kill(-group, SIGKILL);
+  for (int k = 0; k < ranks; ++k)
+    if (const pid_t p = rank_pid(k, needle)) ::kill(p, SIGKILL);
 }
 
 TEST_CASE("a worker rank that dies stops the job naming its unit, and a rerun on fewer ranks resumes") {
@@ -348,5 +582,85 @@ TEST_CASE("an MPI sweep killed mid-way resumes with another rank count to the se
   const Run r = sh(mpirun(3) + kSweep + " --threads 1 --resume --out " + out.string());
   REQUIRE_MESSAGE(r.code == 0, r.err);
   check_same_sweep(serial_sweep(), out);
+}
+TEST_CASE("an MPI table killed mid-way resumes in one process: the rows done are kept") {
+  const fs::path dir = scratch("table_mpi_kill");
+  fs::create_directories(dir);
+  const fs::path serial = dir / "serial.table.json", out = dir / "mpi.table.json";
+  const fs::path cp = dir / "mpi.table.json.checkpoint";
+  REQUIRE(bullgear(kBigTable + " --threads 1 --out " + serial.string()).code == 0);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const std::string cmd = mpirun(2) + kBigTable + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  auto rows = [&] {
+    int n = 0;
+    if (fs::exists(cp))
+      for (const auto& e : fs::directory_iterator(cp)) n += e.path().filename().string().find(".row_") != std::string::npos &&
+                                                            e.path().extension() == ".json";
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (rows() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill_job(pid, out.string(), 2);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  // The ranks are not mpirun's process group: wait until they are gone (rank 0 holds the output lock).
+  while ((rank_pid(0, out.string()) || rank_pid(1, out.string())) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const int before = rows();
+  REQUIRE(before >= 3);
+  CHECK(before < 12);  // killed mid-way: the test must exercise a resume
+  REQUIRE_FALSE(fs::exists(out));
+  const fs::path summary = dir / "resumed.json";
+  // A plain run (one process, no mpirun) keeps the killed MPI run's rows too.
+  const Run r = sh_to(kExe + " " + kBigTable + " --threads 2 --out " + out.string(), summary);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  CHECK(first_difference(table_text(serial), table_text(out)) == "");
+  const Json j = Json::parse(slurp(summary));
+  CHECK(j["tables"][0]["resumed_rows"].get<int>() == before);  // kept, not recomputed
+  CHECK_FALSE(fs::exists(cp));
+}
+
+TEST_CASE("an MPI reproduce killed in its sweeps resumes on another rank count to the serial result") {
+  const fs::path out = scratch("reproduce_mpi_kill");
+  const fs::path cp = out / "checkpoint";
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const std::string cmd = mpirun(3) + reproduce_args() + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  auto points = [&] {
+    int n = 0;
+    if (fs::exists(cp))
+      for (const auto& e : fs::directory_iterator(cp)) n += e.path().filename().string().rfind("point_", 0) == 0;
+    return n;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  while (points() < 4 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill_job(pid, out.string(), 3);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  while ((rank_pid(0, out.string()) || rank_pid(1, out.string()) || rank_pid(2, out.string())) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const int before = points();
+  REQUIRE(before >= 4);
+  CHECK(before < 27);  // killed mid-way: the test must exercise a resume
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+  const Run r = sh(mpirun(2) + reproduce_args() + " --threads 1 --out " + out.string());
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  check_same_reproduce(serial_reproduce(), out, true);
 }
 #endif
