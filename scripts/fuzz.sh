@@ -16,10 +16,14 @@ JOBS=${JOBS:-2}
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-# -gline-tables-only: file and line in a finding's stack trace, without full debug info's build time.
-CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_FUZZ=ON \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
-  -DBULLGEAR_BUILD_TESTS=OFF -DBULLGEAR_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+# A tree configured with BULLGEAR_FUZZ=ON already (scripts/test.sh's sanitizer tree, which also holds
+# the test suites) is used as it is; otherwise configure a fuzz-only one. -gline-tables-only: file and
+# line in a finding's stack trace, without full debug info's build time.
+if ! grep -qs '^BULLGEAR_FUZZ:BOOL=ON' "$BUILD/CMakeCache.txt"; then
+  CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_FUZZ=ON \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
+    -DBULLGEAR_BUILD_TESTS=OFF -DBULLGEAR_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+fi
 targets=()
 for h in "${HARNESSES[@]}"; do targets+=(--target "fuzz_$h"); done
 cmake --build "$BUILD" -j"$JOBS" "${targets[@]}"

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds bullgear and runs every test suite twice: a Release build (plus the install test,
-# scripts/test_install.sh), then an AddressSanitizer + UndefinedBehaviorSanitizer build with shared
+# Builds bullgear and runs every test suite twice: a Release build (GCC; plus the install test,
+# scripts/test_install.sh), then an AddressSanitizer + UndefinedBehaviorSanitizer build (clang) with shared
 # libraries (BUILD_SHARED_LIBS=ON: the .so build is tested at no extra build cost, plus a quick
-# install check of its .so files); then every
-# libFuzzer harness for a bounded time (FUZZ_SECONDS each, default 15; scripts/fuzz.sh). Usage: scripts/test.sh
+# install check of its .so files); then every libFuzzer harness of that same tree for a bounded time
+# (FUZZ_SECONDS each, default 15; scripts/fuzz.sh). Usage: scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -12,13 +12,15 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBULLGEAR_BUILD_BENCH=ON
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 BULLGEAR_JOBS="$jobs" scripts/test_install.sh build   # install, relocate, examples against the prefix, .deb
-# -O1 -g1: the sanitizers' own recommendation (-O1 or higher) and line tables, what a report's stack
-# trace needs. With UBSan, -O2 and full debug info made a file cost 2.8x as much to compile (gear_dyn/
-# case.cpp: 60 s against 22 s of CPU; docs/performance/build.md).
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_SANITIZE=ON -DBULLGEAR_BUILD_BENCH=OFF \
-  -DBUILD_SHARED_LIBS=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+# One clang tree serves the sanitizer suites and the fuzz harnesses (BULLGEAR_FUZZ adds libFuzzer's
+# coverage instrumentation to the same ASan+UBSan objects): one sanitizer compile instead of two, and
+# clang compiles ASan+UBSan code about 4x faster than GCC does (gear_dyn/case.cpp: 15 s against 60 s of
+# CPU at -O2 -g; docs/performance/build.md). Line tables only: what a report's stack trace needs.
+CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_SANITIZE=ON \
+  -DBULLGEAR_FUZZ=ON -DBULLGEAR_BUILD_BENCH=OFF -DBUILD_SHARED_LIBS=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 ASAN_OPTIONS=detect_leaks=0 scripts/test_install.sh build-asan --libraries-only  # the .so files install and load
-JOBS="$jobs" scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
+BULLGEAR_FUZZ_BUILD=build-asan JOBS="$jobs" scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
