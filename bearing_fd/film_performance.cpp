@@ -26,6 +26,7 @@ FilmPerformance film_performance(const FilmPerformanceInput& in) {
 
   FilmPerformance out;
   out.film_fraction = Eigen::VectorXd::Ones(g.nodes());
+  out.carried_outflow = Eigen::VectorXd::Zero(g.nodes());
 
   // Direction-1 faces: pressure work, dissipation, leading/trailing edge flows.
   for (int j = 0; j < n2; ++j)
@@ -84,6 +85,7 @@ FilmPerformance film_performance(const FilmPerformanceInput& in) {
       const double full = 0.5 * (cf[face1(fw, j)] + ce);
       out.film_fraction[g.index(i, j)] = full > 0.0 ? std::clamp(inflow / full, 0.0, 1.0) : 1.0;
       carried = std::clamp(inflow, 0.0, std::max(ce, 0.0));
+      out.carried_outflow[g.index(i, j)] = carried;
     }
     if (!g.periodic1)  // a cavitated trailing cell passes on what it carries, not a full film
       out.trailing_edge_outflow +=

@@ -49,6 +49,10 @@ struct FilmPerformance {
   double side_outflow_high = 0.0;
   int cavitated_nodes = 0;
   Eigen::VectorXd film_fraction;  // per node, 1 where pressurised
+  // Per node: the flow a cavitated cell passes on through its direction-1 face downstream (the
+  // striated film's Couette transport above); 0 on pressurised nodes. The thd energy equation
+  // convects with it (thd_energy.hpp).
+  Eigen::VectorXd carried_outflow;
 };
 
 // The discrete identity pressure_flow_work = pressure_dissipation holds to the complementarity

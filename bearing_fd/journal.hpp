@@ -164,8 +164,18 @@ struct JournalResult {
   double inlet_temperature_c = 0.0;     // entering the film (supply mixed with carried-over hot oil)
   double effective_temperature_c = 0.0; // the film's (isothermal: the supply)
   double outlet_temperature_c = 0.0;    // leaving at the trailing edges (plain: the side leakage)
-  double max_temperature_c = 0.0;       // effective_temperature model: = outlet
+  double max_temperature_c = 0.0;       // effective_temperature model: = outlet; thd: the hottest node
   int thermal_iterations = 0;           // film equilibria solved for the temperature (isothermal: 1)
+  // thd only (docs/thermal.md): effective_temperature_c = the area mean of the film temperature
+  // (viscosity_pa_s is the oil's at it), outlet = the mixed temperature of all the oil leaving the
+  // film, thermal_iterations = film solves. Location of the hottest node (the film is symmetric
+  // about the mid-plane: the same temperature at -axial), its land (0 for a plain bearing), the heat
+  // convected out of the film minus in (adiabatic walls: = power_loss_w), Picard iterations.
+  double max_temperature_theta_deg = 0.0;  // bearing frame, from +y toward +z, [0, 360)
+  double max_temperature_axial_m = 0.0;    // distance from the mid-plane
+  int max_temperature_land = 0;
+  double heat_carried_w = 0.0;
+  int thd_picard_iterations = 0;
 };
 
 // Equilibrium + coefficients at one operating point. Never throws for a physical failure (returns

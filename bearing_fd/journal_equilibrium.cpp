@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <numbers>
 #include <string>
 
 #include "bearing_fd/journal.hpp"
 #include "bearing_fd/journal_film.hpp"
+#include "bearing_fd/journal_thd.hpp"
 #include "bearing_fd/tilting_pad_journal.hpp"
 #include "common/validate.hpp"
 
@@ -39,11 +41,15 @@ void grid_of(const JournalBearing& b, const JournalOptions& o, int& nc, int& na)
   check_int_range("grid.axial", na, 2, 4000);
 }
 
+double sc_radius(const JournalBearing& b) { return 0.5 * b.diameter_m; }
+
 double wrap_pi(double a) {
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   return a - kPi;
 }
+
+double thd_tolerance(const JournalBearing& b) { return b.thermal.temperature_tolerance_c; }
 
 Eigen::Vector2d polar(double eps, double angle) { return {eps * std::cos(angle), eps * std::sin(angle)}; }
 
@@ -125,16 +131,18 @@ PositionHeatBalance heat_balance_at(const ThermalSpec& th, const detail::Journal
 // heat balance of its position), not whole equilibria as the nested iteration (and thrust) do.
 // coupled != nullptr (effective_temperature): the film viscosity follows the heat balance of the
 // current journal position inside the Newton iteration (see solve_fixed_lands).
+// thd != nullptr (model thd): an outer Picard loop on the temperature field around the Newton
+// iteration (journal_thd.hpp); the field persists in *thd between calls (max_film lands).
 JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOperatingPoint& point,
                                 const JournalOptions& options, const JournalWarmStart* warm_start,
-                                const ThermalSpec* coupled = nullptr);
+                                const ThermalSpec* coupled = nullptr, detail::JournalThd* thd = nullptr);
 
 // Lands placed relative to the largest film: fixed point on the position angle of the journal
 // (the lands follow it, the equilibrium is re-solved warm-started). The pressure near the largest
 // film is small, so the map contracts fast (a few iterations).
 JournalResult solve_max_film_lands(const JournalBearing& bearing, const JournalOperatingPoint& point,
                                    const JournalOptions& options, const JournalWarmStart* warm_start,
-                                   const ThermalSpec* coupled = nullptr) {
+                                   const ThermalSpec* coupled = nullptr, detail::JournalThd* thd = nullptr) {
   constexpr int kMaxIterations = 50;
   constexpr double kAngleTolerance = 1e-10;  // rad
   JournalBearing fixed = bearing;
@@ -158,7 +166,7 @@ JournalResult solve_max_film_lands(const JournalBearing& bearing, const JournalO
     const double max_film_deg = (point.load_angle_rad + phi + kPi) * 180.0 / kPi;
     for (std::size_t k = 0; k < bearing.lands.size(); ++k)
       fixed.lands[k].center_deg = bearing.lands[k].center_deg + max_film_deg;
-    r = solve_fixed_lands(fixed, point, options, w, coupled);
+    r = solve_fixed_lands(fixed, point, options, w, coupled, thd);
     total_newton += r.equilibrium_iterations;
     total_active += r.active_set_iterations;
     total_fact += r.factorizations;
@@ -179,7 +187,7 @@ JournalResult solve_max_film_lands(const JournalBearing& bearing, const JournalO
   r.equilibrium_iterations = total_newton;
   r.active_set_iterations = total_active;
   r.factorizations = total_fact;
-  if (coupled != nullptr) r.thermal_iterations = total_heat;
+  if (coupled != nullptr || thd != nullptr) r.thermal_iterations = total_heat;
   return r;
 }
 
@@ -197,10 +205,32 @@ JournalResult solve_journal(const JournalBearing& bearing, const JournalOperatin
   b.viscosity_pa_s = isothermal_viscosity(bearing.thermal, bearing.viscosity_pa_s);
   const ThermalSpec& th = bearing.thermal;
   const ThermalSpec* coupled = th.model == ThermalModel::effective_temperature ? &th : nullptr;
+  std::optional<detail::JournalThd> thd;
+  if (th.model == ThermalModel::thd) {
+    const Scales sc = scales_of(b, point.speed_rpm);
+    thd.emplace(th, b.viscosity_pa_s, sc.omega, sc.radius, sc.c, !b.lands.empty());
+  }
+  detail::JournalThd* thd_state = thd ? &*thd : nullptr;
   JournalResult r = b.land_reference == LandReference::max_film
-                        ? solve_max_film_lands(b, point, options, warm_start, coupled)
-                        : solve_fixed_lands(b, point, options, warm_start, coupled);
+                        ? solve_max_film_lands(b, point, options, warm_start, coupled, thd_state)
+                        : solve_fixed_lands(b, point, options, warm_start, coupled, thd_state);
   if (coupled != nullptr) return r;  // thermal fields set by the coupled equilibrium
+  if (thd) {
+    const detail::JournalThdSummary& s = thd->summary();
+    r.supply_temperature_c = th.supply_temperature_c;
+    r.inlet_temperature_c = s.inlet_temperature_c;
+    r.effective_temperature_c = s.mean_temperature_c;
+    r.outlet_temperature_c = s.outlet_temperature_c;
+    r.max_temperature_c = s.max_temperature_c;
+    r.max_temperature_theta_deg = s.max_theta_rad * 180.0 / kPi;
+    r.max_temperature_axial_m = s.max_zeta * sc_radius(b);
+    r.max_temperature_land = s.max_land;
+    r.heat_carried_w = s.heat_carried_w;
+    r.thd_picard_iterations = s.picard_iterations;
+    r.viscosity_pa_s = th.oil.dynamic_viscosity_pa_s(s.mean_temperature_c);
+    r.sommerfeld_number *= r.viscosity_pa_s / b.viscosity_pa_s;  // at the mean film viscosity
+    return r;
+  }
   r.viscosity_pa_s = b.viscosity_pa_s;
   r.thermal_iterations = 1;
   const double t = th.has_oil ? th.supply_temperature_c : std::numeric_limits<double>::quiet_NaN();
@@ -212,7 +242,7 @@ JournalResult solve_journal(const JournalBearing& bearing, const JournalOperatin
 namespace {
 JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOperatingPoint& point,
                                 const JournalOptions& options, const JournalWarmStart* warm_start,
-                                const ThermalSpec* coupled) {
+                                const ThermalSpec* coupled, detail::JournalThd* thd) {
   validate(bearing);
   check_range("speed_rpm", point.speed_rpm, Range::positive());
   check_range("load_n", point.load_n, Range::positive());
@@ -234,6 +264,7 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
   Eigen::Vector2d target = -w_bar * u;                        // film force at equilibrium
 
   detail::JournalFilm film(bearing, nc, na, options.max_active_set_iterations);
+  if (thd != nullptr) thd->apply(film);  // the field of the last Picard iteration (supply temperature at first)
   JournalResult res;
   res.grid_circumferential = nc;  // nodes per 360 degrees (the lands get their share)
   res.grid_axial = film.grid_axial();
@@ -264,6 +295,7 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
     counts.active_set_iterations += e.active_set_iterations;
     counts.factorizations += e.factorizations;
     counts.converged = counts.converged && e.converged;
+    if (thd != nullptr) ++heat_balances;  // thd: counts the film solves
     if (coupled != nullptr) {
       heat = heat_balance_at(*coupled, film.performance(), sc, has_trailing_edge);
       ++heat_balances;
@@ -298,6 +330,9 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
   int at_limit = 0;
   bool capacity_exceeded = false;
   Eigen::Matrix2d jac;
+  // thd: the Newton iteration at a frozen viscosity field, then the energy equation at its
+  // equilibrium gives the next field; until the field changes by less than temperature_tolerance_c.
+  for (int picard = 1;; ++picard) {
   for (int it = 0;; ++it) {
     jac = film.dforce_dq();
     if (rnorm < options.force_tolerance) {
@@ -354,6 +389,32 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
     f = f_new;
     rnorm = r_new;
   }
+  if (thd == nullptr || !res.converged || capacity_exceeded) break;
+  const double change = thd->update(film);
+  if (!(change >= 0.0)) {
+    res.converged = false;
+    res.message = thd->message();
+    break;
+  }
+  if (change < thd_tolerance(bearing)) {
+    std::string hot;
+    if (thd->overheated(hot)) {
+      res.converged = false;
+      res.message = hot;
+    }
+    break;
+  }
+  if (picard >= bearing.thermal.max_iterations) {
+    res.converged = false;
+    res.message = "thd: the temperature field did not converge in " + std::to_string(picard) +
+                  " Picard iterations (last change " + format_number(change) + " degC)";
+    break;
+  }
+  res.converged = false;
+  thd->apply(film);
+  f = evaluate(q);
+  rnorm = (f - target).norm() / w_bar;
+  }
 
   const double eps = q.norm();
   const double psi = std::atan2(q[1], q[0]);
@@ -383,6 +444,7 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
     res.converged = false;
     if (res.message.empty()) res.message = "cavitation active-set iteration did not converge";
   }
+  if (thd != nullptr) res.thermal_iterations = heat_balances;
   if (coupled != nullptr) {
     res.thermal_iterations = heat_balances;
     res.viscosity_pa_s = mu;

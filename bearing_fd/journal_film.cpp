@@ -63,6 +63,71 @@ JournalFilm::JournalFilm(const JournalBearing& bearing, int n_circumferential, i
                                             factorization);
 }
 
+void JournalFilm::set_viscosity_field(std::vector<Eigen::VectorXd> ratio, std::vector<Eigen::VectorXd> pressurised) {
+  if (ratio.size() != lands_.size() || !(pressurised.empty() || pressurised.size() == lands_.size()))
+    throw std::invalid_argument("journal film: one viscosity field per land");
+  for (std::size_t k = 0; k < lands_.size(); ++k)
+    if (ratio[k].size() != lands_[k].grid.nodes() || (!pressurised.empty() && pressurised[k].size() != ratio[k].size()))
+      throw std::invalid_argument("journal film: viscosity field size does not match the land's grid");
+  viscosity_ = std::move(ratio);
+  face_weight_ = std::move(pressurised);
+}
+
+double JournalFilm::face_viscosity(std::size_t k, int a, int b) const {
+  const Eigen::VectorXd& mu = viscosity_[k];
+  if (a == b) return mu[a];
+  if (!face_weight_.empty()) {
+    const double wa = face_weight_[k][a], wb = face_weight_[k][b];
+    if (wa + wb > 0.0) return (wa * mu[a] + wb * mu[b]) / (wa + wb);
+  }
+  return 0.5 * (mu[a] + mu[b]);
+}
+
+void JournalFilm::couette_arrays(const Land& l, std::size_t k, std::vector<double>& couette_face,
+                                 std::vector<double>& couette_cell) const {
+  const int n = l.grid.n1;
+  couette_face.assign(static_cast<std::size_t>((n + 1) * n_half_), 0.0);
+  couette_cell.assign(static_cast<std::size_t>(n * n_half_), 0.0);
+  for (int j = 0; j < n_half_; ++j) {
+    for (int f = 0; f <= n; ++f)
+      couette_face[static_cast<std::size_t>(f + (n + 1) * j)] = 6.0 * dzeta_ * l.h_face[static_cast<std::size_t>(f)];
+    for (int i = 0; i < n; ++i)
+      couette_cell[static_cast<std::size_t>(i + n * j)] = l.dtheta * dzeta_ / l.h_node[static_cast<std::size_t>(i)];
+  }
+  if (!viscosity_.empty())
+    for (int k2 = 0; k2 < n * n_half_; ++k2) couette_cell[static_cast<std::size_t>(k2)] *= viscosity_[k][k2];
+}
+
+std::vector<ThdEnergyResult> JournalFilm::energy(double inlet_temperature, double temperature_scale) const {
+  std::vector<ThdEnergyResult> out;
+  std::vector<double> couette_face, couette_cell;
+  for (std::size_t k = 0; k < lands_.size(); ++k) {
+    const Land& l = lands_[k];
+    couette_arrays(l, k, couette_face, couette_cell);
+    FilmPerformanceInput pin;
+    pin.grid = &l.grid;
+    pin.coefficients = &l.coef;
+    pin.pressure = &l.p;
+    pin.couette_face = &couette_face;
+    pin.couette_cell_power = &couette_cell;
+    pin.full_film_shear = full_film_shear_;
+    const FilmPerformance fp = film_performance(pin);
+    ThdEnergyInput in;
+    in.grid = &l.grid;
+    in.coefficients = &l.coef;
+    in.pressure = &l.p;
+    in.couette_face = &couette_face;
+    in.couette_cell_power = &couette_cell;
+    in.performance = &fp;
+    in.full_film_shear = full_film_shear_;
+    in.pressure_dissipation_factor = 1.0 / 12.0;  // as in performance(): power = couette + g dp^2 / 12
+    in.inlet_temperature = inlet_temperature;
+    in.temperature_scale = temperature_scale;
+    out.push_back(solve_thd_energy(in));
+  }
+  return out;
+}
+
 void JournalFilm::reset_warm_start() {
   for (Land& l : lands_) l.p.resize(0);
   if (coarse_) coarse_->reset_warm_start();
@@ -117,6 +182,19 @@ void JournalFilm::assemble(Land& land, const Eigen::Vector2d& q, const Eigen::Ve
         g = h * h * h * dt / dz;
       c.g2[static_cast<std::size_t>(i + n * f)] = g;
     }
+  if (!viscosity_.empty()) {  // thd: conductance h^3 / mu of the face
+    const auto k = static_cast<std::size_t>(&land - lands_.data());
+    for (int j = 0; j < n_half_; ++j)
+      for (int f = 0; f <= n; ++f) {
+        const int w = f > 0 ? f - 1 : (periodic_ ? n - 1 : 0), e = f < n ? f : n - 1;
+        c.g1[static_cast<std::size_t>(f + (n + 1) * j)] /= face_viscosity(k, w + n * j, e + n * j);
+      }
+    for (int f = 1; f <= n_half_; ++f)
+      for (int i = 0; i < n; ++i) {
+        const int s = i + n * (f - 1), north = f < n_half_ ? i + n * f : s;
+        c.g2[static_cast<std::size_t>(i + n * f)] /= face_viscosity(k, s, north);
+      }
+  }
   for (int i = 0; i < n; ++i) {
     const auto w = static_cast<std::size_t>(i), e = static_cast<std::size_t>(i + 1);
     const double couette = -6.0 * dz * (land.h_face[e] - land.h_face[w]);
@@ -343,7 +421,8 @@ double JournalFilm::friction_integral(const Eigen::Vector2d& q) const {
         const double t = l.theta0 + (i + 0.5) * l.dtheta;
         const double h = 1.0 - q[0] * std::cos(t) - q[1] * std::sin(t);
         const double poiseuille = l.p[i + n * j] > 0.0 ? 0.5 * h * (pe - pw) / l.dtheta : 0.0;
-        sum += (1.0 / h + poiseuille) * l.dtheta * dzeta_;
+        const double mu = viscosity_.empty() ? 1.0 : viscosity_[static_cast<std::size_t>(&l - lands_.data())][i + n * j];
+        sum += (mu / h + poiseuille) * l.dtheta * dzeta_;
       }
   }
   return 2.0 * sum;
@@ -353,15 +432,8 @@ JournalFilmPerformance JournalFilm::performance() const {
   JournalFilmPerformance out;
   for (const Land& l : lands_) {
     if (l.p.size() == 0) continue;
-    const int n = l.grid.n1;
-    std::vector<double> couette_face(static_cast<std::size_t>((n + 1) * n_half_));
-    std::vector<double> couette_cell(static_cast<std::size_t>(n * n_half_));
-    for (int j = 0; j < n_half_; ++j) {
-      for (int f = 0; f <= n; ++f)
-        couette_face[static_cast<std::size_t>(f + (n + 1) * j)] = 6.0 * dzeta_ * l.h_face[static_cast<std::size_t>(f)];
-      for (int i = 0; i < n; ++i)
-        couette_cell[static_cast<std::size_t>(i + n * j)] = l.dtheta * dzeta_ / l.h_node[static_cast<std::size_t>(i)];
-    }
+    std::vector<double> couette_face, couette_cell;
+    couette_arrays(l, static_cast<std::size_t>(&l - lands_.data()), couette_face, couette_cell);
     FilmPerformanceInput in;
     in.grid = &l.grid;
     in.coefficients = &l.coef;

@@ -16,6 +16,7 @@
 
 #include "bearing_fd/journal.hpp"
 #include "bearing_fd/reynolds_fv.hpp"
+#include "bearing_fd/thd_energy.hpp"
 
 namespace bullgear::bearing_fd::detail {
 
@@ -62,6 +63,34 @@ class JournalFilm {
   Eigen::Matrix2d dforce_dv();
   // Forgets the warm start (the next solve starts from the full-film active set).
   void reset_warm_start();
+
+  // The thd model's viscosity field: per land, per node (i + n1 j, half length), the ratio of the
+  // local viscosity to the reference of the nondimensionalisation. The face conductances become
+  // h^3 / mu_face (mu_face the mean of the two nodes' ratios, the node's on a boundary face) and the
+  // Couette shear mu/h. Without a field (the default) nothing is multiplied: the isoviscous film is
+  // bit for bit the one before the field existed. Takes effect at the next solve().
+  // `pressurised` (optional, same shape; 1 = film, 0 = cavitated in the state the field was computed
+  // from): a face between a pressurised and a cavitated node takes the pressurised node's viscosity.
+  // Why: the striated oil of a cavitated node is at a very different temperature from the oil that
+  // replaces it when the film grows by that node (fresh oil mixed in where the film re-forms); with
+  // the plain mean, the conductance of the boundary face jumps with the node's state and the Picard
+  // loop flips the free boundary node back and forth for ever (seen: a 2-cycle of 90 degC).
+  void set_viscosity_field(std::vector<Eigen::VectorXd> ratio, std::vector<Eigen::VectorXd> pressurised = {});
+  const Eigen::VectorXd& land_pressure(int k) const { return lands_[static_cast<std::size_t>(k)].p; }
+  // Film-averaged energy equation of each land at the state of the last solve (thd_energy.hpp):
+  // dissipation in mu omega^2 R^4 / c, fluxes in omega R^2 c / 12 (half length), so that
+  // temperature_scale = 12 mu_ref omega R^2 / (rho c_p c^2). One result per land.
+  std::vector<ThdEnergyResult> energy(double inlet_temperature, double temperature_scale) const;
+  // Node geometry of land k (for the location of the hottest node).
+  int land_count() const { return static_cast<int>(lands_.size()); }
+  int land_nodes_circumferential(int k) const { return lands_[static_cast<std::size_t>(k)].grid.n1; }
+  int half_axial_nodes() const { return n_half_; }
+  double node_theta(int k, int i) const {
+    const Land& l = lands_[static_cast<std::size_t>(k)];
+    return l.theta0 + (i + 0.5) * l.dtheta;
+  }
+  double node_zeta(int j) const { return (j + 0.5) * dzeta_; }
+  double land_dtheta(int k) const { return lands_[static_cast<std::size_t>(k)].dtheta; }
 
   // After solve():
   double max_pressure() const;                            // max pbar
@@ -110,6 +139,13 @@ class JournalFilm {
   double dzeta_ = 0.0;
   Eigen::Vector2d q_ = Eigen::Vector2d::Zero();
   std::vector<Land> lands_;
+  std::vector<Eigen::VectorXd> viscosity_;  // thd: per land node, empty = isoviscous
+  std::vector<Eigen::VectorXd> face_weight_;  // thd: per land node, 1 pressurised / 0 cavitated (or empty)
+  // Viscosity ratio of the face between nodes a and b of land k (a == b on a boundary face).
+  double face_viscosity(std::size_t k, int a, int b) const;
+  // Full-film Couette flux per direction-1 face and Couette shear power per cell of land k (with
+  // the viscosity field), as film_performance takes them.
+  void couette_arrays(const Land& l, std::size_t k, std::vector<double>& face, std::vector<double>& cell) const;
 };
 
 // The two derivative matrices of the film force at the state of the film's last solve():

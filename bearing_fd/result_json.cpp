@@ -93,6 +93,14 @@ Json journal_result_json(const JournalResult& r, const JournalBearing& b, double
                     {"outlet_temperature_c", finite(r.outlet_temperature_c, "outlet_temperature_c")},
                     {"max_temperature_c", finite(r.max_temperature_c, "max_temperature_c")},
                     {"film_solves", r.thermal_iterations}};
+  if (b.thermal.model == ThermalModel::thd) {  // new keys of the thd model only (docs/thermal.md)
+    Json& t = j["thermal"];
+    t["max_temperature_theta_deg"] = finite(r.max_temperature_theta_deg, "max_temperature_theta_deg");
+    t["max_temperature_axial_m"] = finite(r.max_temperature_axial_m, "max_temperature_axial_m");
+    t["max_temperature_land"] = r.max_temperature_land;
+    t["heat_carried_w"] = finite(r.heat_carried_w, "heat_carried_w");
+    t["picard_iterations"] = r.thd_picard_iterations;
+  }
   j["frame"] = "bearing (y, z): theta and rotation from +y toward +z; K_ij = -dF_i/dx_j (docs/bearing-frames.md)";
   j["stiffness_n_per_m"] = matrix_json(r.stiffness_n_per_m);
   j["damping_ns_per_m"] = matrix_json(r.damping_ns_per_m);

@@ -7,7 +7,11 @@
 namespace bullgear::bearing_fd {
 
 const char* thermal_model_name(ThermalModel m) {
-  return m == ThermalModel::effective_temperature ? "effective_temperature" : "isothermal";
+  switch (m) {
+    case ThermalModel::effective_temperature: return "effective_temperature";
+    case ThermalModel::thd: return "thd";
+    default: return "isothermal";
+  }
 }
 
 double read_oil_and_thermal(JsonReader& r, ThermalSpec& t) {
@@ -29,8 +33,10 @@ double read_oil_and_thermal(JsonReader& r, ThermalSpec& t) {
   }
   if (const Json* th = r.optional_child("thermal")) {
     JsonReader tr(*th, r.field("thermal"));
-    const std::string model = tr.choice_or("model", "isothermal", {"isothermal", "effective_temperature"});
-    t.model = model == "effective_temperature" ? ThermalModel::effective_temperature : ThermalModel::isothermal;
+    const std::string model = tr.choice_or("model", "isothermal", {"isothermal", "effective_temperature", "thd"});
+    t.model = model == "effective_temperature" ? ThermalModel::effective_temperature
+              : model == "thd"                  ? ThermalModel::thd
+                                                : ThermalModel::isothermal;
     t.hot_oil_carry_over = tr.number_or("hot_oil_carry_over", t.hot_oil_carry_over, Range::closed(0.0, 1.0));
     t.effective_temperature_fraction =
         tr.number_or("effective_temperature_fraction", t.effective_temperature_fraction, Range::closed(0.0, 1.0));
@@ -68,6 +74,7 @@ void validate(const ThermalSpec& t) {
   check_range("thermal.effective_temperature_fraction", t.effective_temperature_fraction, Range::closed(0.0, 1.0));
   check_range("thermal.temperature_tolerance_c", t.temperature_tolerance_c, Range::positive());
   check_int_range("thermal.max_iterations", t.max_iterations, 2, 1000);
+  check_range("thermal.heat_capacity_scale", t.heat_capacity_scale, Range::positive());
 }
 
 double isothermal_viscosity(const ThermalSpec& t, double fixed) {
@@ -75,8 +82,8 @@ double isothermal_viscosity(const ThermalSpec& t, double fixed) {
 }
 
 HeatBalance heat_balance(const ThermalSpec& t, const FilmHeatInput& f, double property_temperature_c) {
-  const double rho_cp =
-      t.oil.density_kg_m3(property_temperature_c) * t.oil.specific_heat_j_per_kg_k(property_temperature_c);
+  const double rho_cp = t.heat_capacity_scale * t.oil.density_kg_m3(property_temperature_c) *
+                        t.oil.specific_heat_j_per_kg_k(property_temperature_c);
   HeatBalance h;
   double carried = 0.0, ratio = 0.0;  // heat-carrying flow, carry-over ratio r = Q_trailing / Q_in
   if (f.has_trailing_edge) {

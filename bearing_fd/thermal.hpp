@@ -17,6 +17,9 @@
 //   regula falsi, Illinois) until |T_eff - T(mu(T_eff))| < temperature_tolerance_c. rho and c_p at T_eff.
 //   The dynamic coefficients are the film's at the converged viscosity with the temperature frozen
 //   in the perturbation (the viscosity does not follow the journal's motion).
+// thd (journal bearings, plain or grooved): a film-averaged temperature field T(theta, z) from the
+//   upwind energy equation of the film (thd_energy.hpp), the viscosity varying over the film with it;
+//   an outer Picard loop on the field around the warm-started equilibrium (journal_thd.hpp).
 #include <functional>
 #include <string>
 
@@ -25,7 +28,7 @@
 
 namespace bullgear::bearing_fd {
 
-enum class ThermalModel { isothermal, effective_temperature };
+enum class ThermalModel { isothermal, effective_temperature, thd };
 
 struct ThermalSpec {
   ThermalModel model = ThermalModel::isothermal;
@@ -35,7 +38,10 @@ struct ThermalSpec {
   double hot_oil_carry_over = 0.0;              // lambda in [0, 1]
   double effective_temperature_fraction = 0.5;  // kappa in [0, 1]
   double temperature_tolerance_c = 1e-6;
-  int max_iterations = 40;
+  int max_iterations = 40;  // effective_temperature: film solves; thd: Picard iterations
+  // Not a file key (tests only): multiplies the oil's rho c_p in both heat balances (the isothermal
+  // limit rho c_p -> infinity, the small-rise limit of the models' comparison).
+  double heat_capacity_scale = 1.0;
 };
 
 const char* thermal_model_name(ThermalModel m);

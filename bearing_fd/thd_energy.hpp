@@ -1,0 +1,56 @@
+#pragma once
+// The film-averaged energy equation of one discrete Reynolds film (the `thd` thermal model,
+// docs/thermal.md): a bulk temperature T(node) per pressure node, convected by the same face
+// fluxes as the Reynolds problem and heated by the viscous dissipation of the cell.
+//
+// Level (stated honestly): the temperature is the mean across the film (one value per node, the
+// viscosity of the node is the oil's at it, uniform across the film); walls adiabatic. Not resolved:
+// the temperature profile across the film and the heat conducted into the journal and the bush/pad.
+//
+// Upwind finite volumes (exact for reverse flow, e.g. the back flow at a land's leading edge): with
+// F_f the volume flux through face f (film_performance.hpp: Couette + pressure flow in pressurised
+// cells, the striated film's carried flow out of cavitated cells), the balance of cell P is
+//     T_P * max(out_P, in_P) - sum_{inflow faces} F_f T_upstream = theta * phi_P + T_in * S+_P
+// where out_P / in_P sum the outgoing / incoming fluxes of P including boundary faces (a boundary
+// inflow brings oil at T_in), S = out - in the cell's mass defect (the Reynolds condition creates
+// oil where the film re-forms: S+ = max(S, 0) enters at the inlet temperature T_in, the supply;
+// S- = max(-S, 0) leaves at T_P), phi_P the cell's dissipation (Couette shear times the film
+// fraction, plus its share of the pressure-flow dissipation of its faces) and theta the temperature
+// rise of a unit dissipation in a unit flux (caller's units). Summed over the cells the interior
+// fluxes cancel: heat out (boundary outflows and S- at T_P) - heat in (inflows and S+ at T_in) =
+// theta * sum phi exactly (to the direct solve's round-off): the adiabatic energy balance.
+#include <Eigen/Core>
+#include <vector>
+
+#include "bearing_fd/film_performance.hpp"
+#include "bearing_fd/reynolds_fv.hpp"
+
+namespace bullgear::bearing_fd::detail {
+
+struct ThdEnergyInput {
+  const FvGrid* grid = nullptr;
+  const FvCoefficients* coefficients = nullptr;   // g1, g2 of the solve (with the viscosity field)
+  const Eigen::VectorXd* pressure = nullptr;      // >= 0
+  const std::vector<double>* couette_face = nullptr;        // as film_performance
+  const std::vector<double>* couette_cell_power = nullptr;  // full film, with the viscosity field
+  const FilmPerformance* performance = nullptr;   // film fraction and carried flows of this state
+  bool full_film_shear = false;                   // cavitated cells sheared as full film
+  double pressure_dissipation_factor = 1.0;       // dissipation of a face = factor * g dp^2
+  double inlet_temperature = 0.0;                 // of inflows and of created oil
+  double temperature_scale = 0.0;                 // theta above
+};
+
+struct ThdEnergyResult {
+  Eigen::VectorXd temperature;  // per node
+  double dissipation = 0.0;     // sum phi (power units of the caller)
+  double heat_out = 0.0;        // sum of F T over all outflows (flux x temperature units)
+  double heat_in = 0.0;         // sum of F T over all inflows
+  double outflow = 0.0;         // sum of all outflows (boundary faces and S-)
+  double trailing_outflow = 0.0;  // out through direction-1 face n1 (non-periodic)
+  double trailing_heat = 0.0;     // F T of that outflow
+  double leading_inflow = 0.0;    // net in through direction-1 face 0 (non-periodic)
+};
+
+ThdEnergyResult solve_thd_energy(const ThdEnergyInput& in);
+
+}  // namespace bullgear::bearing_fd::detail
