@@ -86,6 +86,27 @@ int main(int argc, char** argv) {
                 tni, tne, tne / tni, ri.factorizations, re.factorizations);
   }
   {
+    // thd (issue 14: <= 20x an isothermal point): the pinion journal plain and with two 160-degree
+    // lands (carry-over 0.5), cold start, at 12000 rpm, 2500 N at 30 deg.
+    Json j = read_json_file(dir + "igc_pinion_journal.json");
+    for (const bool groove : {false, true}) {
+      if (groove) {
+        j["geometry"] = "axial_grooves";
+        j["lands"] = Json::array({Json{{"center_deg", 0}, {"arc_deg", 160}}, Json{{"center_deg", 180}, {"arc_deg", 160}}});
+      }
+      const JournalBearing iso = journal_bearing_from_json(with_oil(j, "isothermal"), "iso");
+      const JournalBearing thd = journal_bearing_from_json(with_oil(j, "thd"), "thd");
+      const JournalOperatingPoint p{12000.0, 2500.0, 0.5236};
+      JournalResult ri, rt;
+      const double ti = time_ms(repeats, inner, [&] { ri = solve_journal(iso, p); });
+      const double tt = time_ms(repeats, inner, [&] { rt = solve_journal(thd, p); });
+      std::printf("pinion journal %s 12000 rpm 2500 N  isothermal %.3f ms  thd %.3f ms  ratio %.2f  (%d Picard iterations, "
+                  "%d film solves, T_max %.2f degC; factorisations %d -> %d)\n",
+                  groove ? "2 lands" : "plain", ti, tt, tt / ti, rt.thd_picard_iterations, rt.thermal_iterations,
+                  rt.max_temperature_c, ri.factorizations, rt.factorizations);
+    }
+  }
+  {
     const Json j = read_json_file(dir + "igc_bull_thrust.json");
     const ThrustBearing iso = thrust_bearing_from_json(with_oil(j, "isothermal"), "iso");
     const ThrustBearing eff = thrust_bearing_from_json(with_oil(j, "effective_temperature"), "eff");

@@ -93,6 +93,13 @@ std::string to_table_text(const JournalResult& r, const bearing_fd::JournalBeari
     line("effective temperature", r.effective_temperature_c, "degC");
     line("outlet temperature", r.outlet_temperature_c, "degC");
     line("max temperature", r.max_temperature_c, "degC");
+    if (b.thermal.model == bearing_fd::ThermalModel::thd) {
+      line("  at theta", r.max_temperature_theta_deg, "deg (bearing frame)");
+      line("  at axial", r.max_temperature_axial_m, "m from the mid-plane (both sides)");
+      line("  on land", r.max_temperature_land, "");
+      line("heat carried", r.heat_carried_w, "W (out - in; adiabatic: = power loss)");
+      line("Picard iterations", r.thd_picard_iterations, "");
+    }
   }
   o << "bearing frame (y, z), columns y z:\n";
   mat("  stiffness", r.stiffness_n_per_m, "y", "z", "N/m");
