@@ -65,7 +65,8 @@ struct JournalBearing {
 // geometry ("plain" | "axial_grooves"), lands [{center_deg, arc_deg}] (axial_grooves only),
 // cavitation ("reynolds" | "half_sommerfeld"), grid {circumferential, axial}, notes, source,
 // land_reference ("bearing" | "max_film", axial_grooves only); instead of viscosity_pa_s: oil,
-// supply_temperature_c, thermal {model, hot_oil_carry_over, effective_temperature_fraction};
+// supply_temperature_c, thermal {model ("isothermal" | "effective_temperature" | "thd"),
+// hot_oil_carry_over, effective_temperature_fraction};
 // cavitated_shear ("film_fraction" | "full_film").
 JournalBearing journal_bearing_from_json(const Json& j, const std::string& path);
 Json journal_bearing_to_json(const JournalBearing& b);
