@@ -41,8 +41,6 @@ void grid_of(const JournalBearing& b, const JournalOptions& o, int& nc, int& na)
   check_int_range("grid.axial", na, 2, 4000);
 }
 
-double sc_radius(const JournalBearing& b) { return 0.5 * b.diameter_m; }
-
 double wrap_pi(double a) {
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
@@ -216,14 +214,17 @@ JournalResult solve_journal(const JournalBearing& bearing, const JournalOperatin
                         : solve_fixed_lands(b, point, options, warm_start, coupled, thd_state);
   if (coupled != nullptr) return r;  // thermal fields set by the coupled equilibrium
   if (thd) {
-    const detail::JournalThdSummary& s = thd->summary();
+    detail::JournalThdSummary s = thd->summary();
+    if (s.picard_iterations == 0)  // failed before any energy solve (e.g. the load exceeds the capacity)
+      s.inlet_temperature_c = s.mean_temperature_c = s.outlet_temperature_c = s.max_temperature_c =
+          th.supply_temperature_c;
     r.supply_temperature_c = th.supply_temperature_c;
     r.inlet_temperature_c = s.inlet_temperature_c;
     r.effective_temperature_c = s.mean_temperature_c;
     r.outlet_temperature_c = s.outlet_temperature_c;
     r.max_temperature_c = s.max_temperature_c;
     r.max_temperature_theta_deg = s.max_theta_rad * 180.0 / kPi;
-    r.max_temperature_axial_m = s.max_zeta * sc_radius(b);
+    r.max_temperature_axial_m = s.max_zeta * 0.5 * b.diameter_m;
     r.max_temperature_land = s.max_land;
     r.heat_carried_w = s.heat_carried_w;
     r.thd_picard_iterations = s.picard_iterations;
@@ -406,8 +407,10 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
   }
   if (picard >= bearing.thermal.max_iterations) {
     res.converged = false;
-    res.message = "thd: the temperature field did not converge in " + std::to_string(picard) +
-                  " Picard iterations (last change " + format_number(change) + " degC)";
+    // An iterate held at the oil model's edge cannot settle: say why, not only that it did not.
+    if (!thd->overheated(res.message))
+      res.message = "thd: the temperature field did not converge in " + std::to_string(picard) +
+                    " Picard iterations (last change " + format_number(change) + " degC)";
     break;
   }
   res.converged = false;

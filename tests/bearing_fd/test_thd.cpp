@@ -214,3 +214,37 @@ TEST_CASE("thd: input") {
   const Json th = with_oil(read_json_file(std::string(BULLGEAR_SOURCE_DIR) + "/cases/bearings/igc_pinion_thrust.json"), "thd", 0.0);
   CHECK_THROWS_WITH_AS(thrust_bearing_from_json(th, "t"), doctest::Contains("thermal.model"), InputError);
 }
+
+TEST_CASE("thd: an overheating journal is reported, not thrown") {
+  // VG68 in the pinion journal at 150000 r/min (as the effective-temperature test): beyond 200 degC.
+  Json j = with_oil(pinion_json(), "thd", 0.0);
+  j["oil"] = "ISO VG68";
+  JournalResult r;
+  REQUIRE_NOTHROW(r = solve_journal(bearing_of(j), {150000.0, 800.0, 0.0}));
+  CHECK_FALSE(r.converged);
+  CHECK(r.message.find("overheats") != std::string::npos);
+  // An impossible load is still the capacity message; the temperatures are the supply's.
+  JournalResult c;
+  REQUIRE_NOTHROW(c = solve_journal(bearing_of(with_oil(pinion_json(), "thd", 0.0)), {200.0, 3000.0, 0.0}));
+  CHECK_FALSE(c.converged);
+  CHECK(c.message.find("exceeds capacity") != std::string::npos);
+  CHECK(c.max_temperature_c == 40.0);
+}
+
+TEST_CASE("thd: feed line at the largest film (land_reference max_film), energy balance") {
+  // The field follows the land through the land-position iterations (it persists between them).
+  Json j = parse_json_text(R"({"type": "journal", "name": "rb", "diameter_m": 0.1, "length_m": 0.1,
+      "radial_clearance_m": 1e-4, "oil": "ISO VG32", "supply_temperature_c": 40,
+      "thermal": {"model": "thd", "hot_oil_carry_over": 0.5}, "geometry": "axial_grooves",
+      "land_reference": "max_film", "lands": [{"center_deg": 180, "arc_deg": 360}],
+      "grid": {"circumferential": 72, "axial": 16}})", "rb");
+  const JournalResult r = solve_journal(bearing_of(j), {3000.0, 8000.0, 0.0});
+  INFO(r.message);
+  REQUIRE(r.converged);
+  MESSAGE("max_film: T_in " << r.inlet_temperature_c << ", T_max " << r.max_temperature_c << " at "
+                            << r.max_temperature_theta_deg << " deg, P " << r.power_loss_w << " W, "
+                            << r.thd_picard_iterations << " Picard iterations over " << r.land_reference_iterations
+                            << " land positions");
+  CHECK(rel(r.heat_carried_w, r.power_loss_w) < 1e-9);
+  CHECK(r.inlet_temperature_c > 40.0);  // carry-over of the feed line's own trailing oil
+}
