@@ -408,7 +408,7 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
   if (picard >= bearing.thermal.max_iterations) {
     res.converged = false;
     // An iterate held at the oil model's edge cannot settle: say why, not only that it did not.
-    if (!thd->overheated(res.message))
+    if (!thd->overheated(res.message, true))
       res.message = "thd: the temperature field did not converge in " + std::to_string(picard) +
                     " Picard iterations (last change " + format_number(change) + " degC)";
     break;

@@ -34,9 +34,10 @@ void JournalThd::apply(JournalFilm& film) {
   film.set_viscosity_field(std::move(ratio), pressurised_);
 }
 
-bool JournalThd::overheated(std::string& message) const {
-  if (summary_.max_temperature_c <= kOilMaxTemperatureC) return false;
-  message = "thd: film temperature " + format_number(summary_.max_temperature_c) + " degC above " +
+bool JournalThd::overheated(std::string& message, bool recent) const {
+  const double t = recent ? std::max(summary_.max_temperature_c, previous_max_c_) : summary_.max_temperature_c;
+  if (t <= kOilMaxTemperatureC) return false;
+  message = "thd: film temperature " + format_number(t) + " degC above " +
             format_number(kOilMaxTemperatureC) + " degC (beyond the oil model): the bearing overheats at this point";
   return true;
 }
@@ -82,6 +83,7 @@ double JournalThd::update(const JournalFilm& film) {
   s.dissipation_w = 2.0 * power_scale * diss;
   s.max_theta_rad = std::fmod(s.max_theta_rad, 2.0 * std::numbers::pi);
   if (s.max_theta_rad < 0.0) s.max_theta_rad += 2.0 * std::numbers::pi;
+  previous_max_c_ = summary_.max_temperature_c;
   summary_ = s;
   if (!std::isfinite(s.max_temperature_c)) {
     message_ = "thd: the energy equation gave a non-finite temperature";

@@ -39,8 +39,9 @@ class JournalThd {
   // film overheats beyond the oil model (message()).
   double update(const JournalFilm& film);
   const JournalThdSummary& summary() const { return summary_; }
-  // After the loop: true (with the message) if the field of the last update exceeds the oil model.
-  bool overheated(std::string& message) const;
+  // After the loop: true (with the message) if the field of the last update exceeds the oil model
+  // (recent = of either of the last two updates: a field held at the model's edge alternates).
+  bool overheated(std::string& message, bool recent = false) const;
   const std::string& message() const { return message_; }
   const std::vector<Eigen::VectorXd>& temperature() const { return temperature_; }
 
@@ -52,6 +53,7 @@ class JournalThd {
   std::vector<Eigen::VectorXd> temperature_;
   std::vector<Eigen::VectorXd> pressurised_;  // of the state the field was computed from (empty at first)
   JournalThdSummary summary_;
+  double previous_max_c_ = -1e300;  // T_max of the update before the last
   std::string message_;
 };
 

@@ -221,6 +221,7 @@ TEST_CASE("thd: an overheating journal is reported, not thrown") {
   j["oil"] = "ISO VG68";
   JournalResult r;
   REQUIRE_NOTHROW(r = solve_journal(bearing_of(j), {150000.0, 800.0, 0.0}));
+  INFO(r.message);
   CHECK_FALSE(r.converged);
   CHECK(r.message.find("overheats") != std::string::npos);
   // An impossible load is still the capacity message; the temperatures are the supply's.
