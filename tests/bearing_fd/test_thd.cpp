@@ -220,7 +220,9 @@ TEST_CASE("thd: an overheating journal is reported, not thrown") {
   Json j = with_oil(pinion_json(), "thd", 0.0);
   j["oil"] = "ISO VG68";
   JournalResult r;
-  REQUIRE_NOTHROW(r = solve_journal(bearing_of(j), {150000.0, 800.0, 0.0}));
+  JournalBearing hot = bearing_of(j);
+  hot.thermal.max_iterations = 8;  // the field never settles: keep the test short
+  REQUIRE_NOTHROW(r = solve_journal(hot, {150000.0, 800.0, 0.0}));
   INFO(r.message);
   CHECK_FALSE(r.converged);
   CHECK(r.message.find("overheats") != std::string::npos);
