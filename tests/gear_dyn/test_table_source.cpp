@@ -222,7 +222,9 @@ TEST_CASE("reusing bearing coefficients gives the same bits as looking them up a
       every.reuse_coefficients = false;
       Simulation a(c, cond, reuse), b(c, cond, every);
       std::vector<double> qa, qb;
-      for (auto [sim, out] : {std::pair{&a, &qa}, std::pair{&b, &qb}}) {
+      for (auto run : {std::pair{&a, &qa}, std::pair{&b, &qb}}) {
+        Simulation* sim = run.first;  // not a structured binding: the lambda below captures it (clang < 16)
+        std::vector<double>* out = run.second;
         sim->set_speed(2280.0);
         sim->run_periods(10, nullptr);
         if (m.ramp_to > 0) sim->set_speed_ramp(m.ramp_to, 2.0 * periods / sim->mesh_frequency_hz());
