@@ -10,6 +10,8 @@ add_custom_target(bullgear_git_commit COMMAND ${CMAKE_COMMAND} ${_git_commit_arg
 
 file(GLOB common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(common ${common_sources} ${_git_commit_cpp})
+# Regenerated at every commit: compiled on its own, so a new commit does not recompile a unity batch.
+set_source_files_properties(${_git_commit_cpp} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(bullgear::common ALIAS common)
 add_dependencies(common bullgear_git_commit)
 # Build tree: the source root (headers "gear_dyn/...", facades "bullgear/...") and the generated
