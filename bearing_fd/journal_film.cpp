@@ -98,20 +98,26 @@ void JournalFilm::couette_arrays(const Land& l, std::size_t k, std::vector<doubl
     for (int k2 = 0; k2 < n * n_half_; ++k2) couette_cell[static_cast<std::size_t>(k2)] *= viscosity_[k][k2];
 }
 
+FilmPerformance JournalFilm::land_performance(std::size_t k, std::vector<double>& couette_face,
+                                              std::vector<double>& couette_cell) const {
+  const Land& l = lands_[k];
+  couette_arrays(l, k, couette_face, couette_cell);
+  FilmPerformanceInput in;
+  in.grid = &l.grid;
+  in.coefficients = &l.coef;
+  in.pressure = &l.p;
+  in.couette_face = &couette_face;
+  in.couette_cell_power = &couette_cell;
+  in.full_film_shear = full_film_shear_;
+  return film_performance(in);
+}
+
 std::vector<ThdEnergyResult> JournalFilm::energy(double inlet_temperature, double temperature_scale) const {
   std::vector<ThdEnergyResult> out;
   std::vector<double> couette_face, couette_cell;
   for (std::size_t k = 0; k < lands_.size(); ++k) {
     const Land& l = lands_[k];
-    couette_arrays(l, k, couette_face, couette_cell);
-    FilmPerformanceInput pin;
-    pin.grid = &l.grid;
-    pin.coefficients = &l.coef;
-    pin.pressure = &l.p;
-    pin.couette_face = &couette_face;
-    pin.couette_cell_power = &couette_cell;
-    pin.full_film_shear = full_film_shear_;
-    const FilmPerformance fp = film_performance(pin);
+    const FilmPerformance fp = land_performance(k, couette_face, couette_cell);
     ThdEnergyInput in;
     in.grid = &l.grid;
     in.coefficients = &l.coef;
@@ -430,18 +436,10 @@ double JournalFilm::friction_integral(const Eigen::Vector2d& q) const {
 
 JournalFilmPerformance JournalFilm::performance() const {
   JournalFilmPerformance out;
-  for (const Land& l : lands_) {
-    if (l.p.size() == 0) continue;
-    std::vector<double> couette_face, couette_cell;
-    couette_arrays(l, static_cast<std::size_t>(&l - lands_.data()), couette_face, couette_cell);
-    FilmPerformanceInput in;
-    in.grid = &l.grid;
-    in.coefficients = &l.coef;
-    in.pressure = &l.p;
-    in.couette_face = &couette_face;
-    in.couette_cell_power = &couette_cell;
-    in.full_film_shear = full_film_shear_;
-    const FilmPerformance fp = film_performance(in);
+  std::vector<double> couette_face, couette_cell;
+  for (std::size_t k = 0; k < lands_.size(); ++k) {
+    if (lands_[k].p.size() == 0) continue;
+    const FilmPerformance fp = land_performance(k, couette_face, couette_cell);
     // The pressure-flow shear h/2 dp/dtheta per unit area, summed by faces, is (1/12) of the
     // Couette-flux-weighted pressure differences (the Couette flux is 6 h dzeta).
     out.power += 2.0 * (fp.couette_power + fp.pressure_flow_work / 12.0);

@@ -146,6 +146,8 @@ class JournalFilm {
   // Full-film Couette flux per direction-1 face and Couette shear power per cell of land k (with
   // the viscosity field), as film_performance takes them.
   void couette_arrays(const Land& l, std::size_t k, std::vector<double>& face, std::vector<double>& cell) const;
+  // film_performance of land k (its Couette arrays filled into the two buffers, which energy() reuses).
+  FilmPerformance land_performance(std::size_t k, std::vector<double>& couette_face, std::vector<double>& couette_cell) const;
 };
 
 // The two derivative matrices of the film force at the state of the film's last solve():
