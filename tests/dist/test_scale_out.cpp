@@ -282,6 +282,20 @@ void check_same_optimize(const fs::path& a, const fs::path& b) {
   CHECK(first_difference(report(a), report(b)) == "");
 }
 
+// Starts `sh -c command` as the leader of its own process group (so that a kill of -pid reaches
+// mpirun and every rank) and returns its pid.
+pid_t start_job(const std::string& command) {
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  return pid;
+}
+
 }  // namespace
 
 TEST_CASE("tables --shard K/3 + merge = the serial tables, byte for byte") {
@@ -453,14 +467,7 @@ TEST_CASE("an MPI whatif killed mid-way resumes on another rank count: nothing l
   const fs::path out = scratch("whatif_mpi_kill");
   const fs::path cp = out / "checkpoint";
   const std::string cmd = mpirun(3) + kWhatif + " --threads 1 --out " + out.string();
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    ::execl("/bin/sh", "sh", "-c", (cmd + " > /dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = start_job(cmd + " > /dev/null 2>&1");
   // Kill the whole job (mpirun and every rank) with SIGKILL once two variants are checkpointed.
   auto count = [&] {
     int n = 0;
@@ -519,15 +526,7 @@ TEST_CASE("a worker rank that dies stops the job naming its unit, and a rerun on
   const Run s = bullgear(slow + " --threads 1 --out " + serial.string());
   REQUIRE_MESSAGE(s.code == 0, s.err);
   const fs::path err = root() / "rank_dies.err";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string cmd = mpirun(3) + slow + " --threads 1 --out " + out.string() + " > /dev/null 2> " + err.string();
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = start_job(mpirun(3) + slow + " --threads 1 --out " + out.string() + " > /dev/null 2> " + err.string());
   // Rank 1 dies once the first variant is checkpointed: every rank is then inside a unit.
   const auto t0 = std::chrono::steady_clock::now();
   auto any_variant = [&] {
@@ -556,15 +555,7 @@ TEST_CASE("a worker rank that dies stops the job naming its unit, and a rerun on
 TEST_CASE("an MPI sweep killed mid-way resumes with another rank count to the serial result") {
   const fs::path out = scratch("sweep_mpi_kill");
   const fs::path cp = out / "checkpoint";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string cmd = mpirun(2) + kSweep + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = start_job(mpirun(2) + kSweep + " --threads 1 --out " + out.string() + " > /dev/null 2>&1");
   auto points = [&] {
     int n = 0;
     if (fs::exists(cp))
@@ -589,15 +580,7 @@ TEST_CASE("an MPI table killed mid-way resumes in one process: the rows done are
   const fs::path serial = dir / "serial.table.json", out = dir / "mpi.table.json";
   const fs::path cp = dir / "mpi.table.json.checkpoint";
   REQUIRE(bullgear(kBigTable + " --threads 1 --out " + serial.string()).code == 0);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string cmd = mpirun(2) + kBigTable + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = start_job(mpirun(2) + kBigTable + " --threads 1 --out " + out.string() + " > /dev/null 2>&1");
   auto rows = [&] {
     int n = 0;
     if (fs::exists(cp))
@@ -631,15 +614,7 @@ TEST_CASE("an MPI table killed mid-way resumes in one process: the rows done are
 TEST_CASE("an MPI reproduce killed in its sweeps resumes on another rank count to the serial result") {
   const fs::path out = scratch("reproduce_mpi_kill");
   const fs::path cp = out / "checkpoint";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string cmd = mpirun(3) + reproduce_args() + " --threads 1 --out " + out.string() + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  const pid_t pid = start_job(mpirun(3) + reproduce_args() + " --threads 1 --out " + out.string() + " > /dev/null 2>&1");
   auto points = [&] {
     int n = 0;
     if (fs::exists(cp))
