@@ -23,7 +23,7 @@ work=$(mktemp -d /tmp/bullgear_install_test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 jobs=${BULLGEAR_JOBS:-2}
 
-echo "== install into a temporary prefix"
+echo "== install into a temporary prefix [+${SECONDS} s]"
 cmake --install "$build" --prefix "$work/stage" > /dev/null
 mv "$work/stage" "$work/prefix"   # relocated after installation: nothing may point into stage/
 prefix="$work/prefix"
@@ -60,7 +60,7 @@ if [ "$libraries_only" = 1 ]; then
   exit 0
 fi
 
-echo "== every installed header compiles on its own"
+echo "== every installed header compiles on its own [+${SECONDS} s]"
 cxx=${CXX:-c++}
 check_header() {  # $1: header path under $prefix/include
   printf '#include "%s"\n' "$1" | "$cxx" -std=c++20 -fsyntax-only -I"$prefix/include/bullgear" -I"$prefix/include" \
@@ -84,7 +84,7 @@ hidden() {
   fi
 }
 
-echo "== the installed bullgear finds its share files relative to itself"
+echo "== the installed bullgear finds its share files relative to itself [+${SECONDS} s]"
 hidden "$prefix/bin/bullgear" --version
 help=$(hidden "$prefix/bin/bullgear" help reproduce)
 grep -q "$prefix/share/bullgear/cases/igc_paper.json" <<< "$help" ||
@@ -92,12 +92,12 @@ grep -q "$prefix/share/bullgear/cases/igc_paper.json" <<< "$help" ||
 hidden "$prefix/bin/bullgear" journal --bearing "$prefix/share/bullgear/cases/bearings/lund_thomsen_1978.json" \
   --speed-rpm 3000 --load-n 5000 > "$work/journal.json"
 
-echo "== a table from the installed bullgear"
+echo "== a table from the installed bullgear [+${SECONDS} s]"
 table="$work/pinion.table.json"
 hidden "$prefix/bin/bullgear" tables --bearing "$prefix/share/bullgear/cases/bearings/igc_pinion_journal.json" \
   --speeds 3000:9000:6 --loads 200:600:5 --out "$table" --quiet
 
-echo "== examples against the installed package"
+echo "== examples against the installed package [+${SECONDS} s]"
 for ex in embed_lookup embed_simulation; do
   cmake -S "$src/examples/$ex" -B "$work/$ex" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > /dev/null
   cmake --build "$work/$ex" -j "$jobs" > /dev/null
@@ -144,7 +144,7 @@ for m in ex["meshes"]:
 print(f"   embed_simulation = bullgear run: {len(ex['meshes'])} mesh forces over {len(data)} steps")
 PY
 if command -v dpkg-deb > /dev/null && command -v dpkg-shlibdeps > /dev/null; then
-  echo "== Debian package"
+  echo "== Debian package [+${SECONDS} s]"
   (cd "$build" && cpack -G DEB > /dev/null)
   deb=$(ls -t "$build"/bullgear_*.deb | head -1)
   depends=$(dpkg-deb -f "$deb" Depends)
@@ -157,4 +157,4 @@ if command -v dpkg-deb > /dev/null && command -v dpkg-shlibdeps > /dev/null; the
   contents=$(dpkg-deb -c "$deb")
   grep -q "./usr/share/bullgear/cases/igc_paper.json" <<< "$contents" || { echo "the package lacks the cases"; exit 1; }
 fi
-echo "install test passed"
+echo "install test passed [+${SECONDS} s]"
