@@ -65,8 +65,9 @@ const std::string& constant_case() {
   return path;
 }
 
-std::string sweep_args(const fs::path& out, const std::string& extra = "", int transient_periods = 20) {
-  return "sweep --case " + constant_case() + " --condition 1 --from 1000 --to 1600 --step 100 --transient-periods " +
+std::string sweep_args(const fs::path& out, const std::string& extra = "", int transient_periods = 20, int to_rpm = 1600) {
+  return "sweep --case " + constant_case() + " --condition 1 --from 1000 --to " + std::to_string(to_rpm) +
+         " --step 100 --transient-periods " +
          std::to_string(transient_periods) + " --record-periods 16 --steps-per-period 32 --threads 1 --quiet --out " +
          out.string() + " " + extra;
 }
@@ -239,8 +240,10 @@ TEST_CASE("SIGTERM stops a sweep after the current point: exit 143, how to resum
   const fs::path ref = dir() / "term_ref", out = dir() / "term";
   fs::remove_all(ref);
   fs::remove_all(out);
-  // Long transients (about a second per speed) so that the signal arrives while the sweep runs.
-  const Run full = run_cli(sweep_args(ref, "", 4000));
+  // Long transients (about a second per speed) so that the signal arrives while the sweep runs; three
+  // speeds: the signal comes once the first is checkpointed, so the second is interrupted and the
+  // resume has a finished point to keep and two to compute (under ASan a speed takes ~15 s).
+  const Run full = run_cli(sweep_args(ref, "", 4000, 1200));
   REQUIRE_MESSAGE(full.code == 0, full.err);
   const pid_t pid = ::fork();
   REQUIRE(pid >= 0);
@@ -248,7 +251,7 @@ TEST_CASE("SIGTERM stops a sweep after the current point: exit 143, how to resum
     const std::string err = (dir() / "term_stderr").string();
     std::freopen(err.c_str(), "w", stderr);
     std::freopen("/dev/null", "w", stdout);
-    ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + BULLGEAR_EXE + " " + sweep_args(out, "", 4000)).c_str(), nullptr);
+    ::execl("/bin/sh", "sh", "-c", (std::string("exec ") + BULLGEAR_EXE + " " + sweep_args(out, "", 4000, 1200)).c_str(), nullptr);
     ::_exit(127);
   }
   const fs::path first = out / "checkpoint" / "point_1_up_00000.json";
@@ -267,7 +270,7 @@ TEST_CASE("SIGTERM stops a sweep after the current point: exit 143, how to resum
     CHECK(err.find("--resume") != std::string::npos);
     CHECK_FALSE(fs::exists(out / "summary.json"));
   }
-  const Run resumed = run_cli(sweep_args(out, "--resume", 4000));
+  const Run resumed = run_cli(sweep_args(out, "--resume", 4000, 1200));
   REQUIRE_MESSAGE(resumed.code == 0, resumed.err);
   for (const char* f : {"statistics.csv", "bifurcation.csv", "impact.csv", "waterfall_y4.csv"}) {
     CAPTURE(f);
