@@ -16,8 +16,8 @@ JOBS=${JOBS:-2}
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-# A tree configured with BULLGEAR_FUZZ=ON already (scripts/test.sh's sanitizer tree, which also holds
-# the test suites) is used as it is; otherwise configure a fuzz-only one. -gline-tables-only: file and
+# A tree configured with BULLGEAR_FUZZ=ON already is used as it is; otherwise configure a fuzz-only one
+# (the libraries and the harnesses; scripts/test.sh uses build-fuzz so). -gline-tables-only: file and
 # line in a finding's stack trace, without full debug info's build time.
 if ! grep -qs '^BULLGEAR_FUZZ:BOOL=ON' "$BUILD/CMakeCache.txt"; then
   CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBULLGEAR_FUZZ=ON \
