@@ -365,7 +365,7 @@ Simulation::Simulation(const Case& c, const std::string& condition_name, const S
   I.src.resize(I.ng);
   I.same_journals.assign(I.ng, 0);
   I.sup.resize(I.ng);
-  std::map<std::string, std::shared_ptr<CoefficientSource>> shared_tables;
+  TableBindingCache table_cache;  // operating ranges and table files: once, not per source
   for (int g = 0; g < I.ng; ++g) {
     const GearSpec& gs = c.gears[g];
     const std::string names[3] = {gs.journal_left, gs.journal_right, gs.thrust};
@@ -377,7 +377,7 @@ Simulation::Simulation(const Case& c, const std::string& condition_name, const S
         continue;
       }
       std::shared_ptr<CoefficientSource> table =
-          make_table_source(I.cs, b, I.opt.tables_dir, I.sys.gears[g].spin, I.opt.clamp_table_range);
+          make_table_source(I.cs, b, I.opt.tables_dir, I.sys.gears[g].spin, I.opt.clamp_table_range, table_cache);
       if (I.cond.mode == CoefficientMode::frozen) {
         const GearModel& gm = I.sys.gears[g];
         double f[3] = {gm.load_force[0], gm.load_force[1], gm.load_force[2]};

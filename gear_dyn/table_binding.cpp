@@ -24,7 +24,7 @@ namespace {
 // options this bullgear uses (its stored input hash, which read_table has checked against the file's
 // content, equals the hash of the current inputs), and its axes must cover the case's operating range.
 void check_table_identity(const tables::Table& t, const Case& c, const BearingSpec& b, const std::string& path,
-                          const std::string& tables_dir) {
+                          const std::string& tables_dir, const std::vector<BearingOperatingRange>& ranges) {
   const std::string field = "bearings." + b.name;
   const std::string regenerate = "regenerate it with `bullgear tables --case " + c.source + " --out " + tables_dir + "`";
   const Json options = b.is_journal() ? tables::journal_options_json(tables::GenerateOptions{}.journal)
@@ -35,7 +35,7 @@ void check_table_identity(const tables::Table& t, const Case& c, const BearingSp
                                 (t.bearing != b.definition ? std::string("another definition of this bearing")
                                                            : std::string("other solver options (an older bullgear?)")) +
                                 " (input hash " + t.provenance.input_hash + ", expected " + expected + "); " + regenerate);
-  for (const auto& r : bearing_operating_ranges(c, false)) {
+  for (const auto& r : ranges) {
     if (r.bearing != b.definition) continue;
     auto covers = [](double lo, double hi, double need_lo, double need_hi) {
       const double tol = 1e-9;
@@ -57,22 +57,38 @@ void check_table_identity(const tables::Table& t, const Case& c, const BearingSp
 
 std::shared_ptr<CoefficientSource> make_table_source(const Case& c, const BearingSpec& b, const std::string& tables_dir,
                                                      int spin_sign, bool clamp) {
+  TableBindingCache cache;
+  return make_table_source(c, b, tables_dir, spin_sign, clamp, cache);
+}
+
+std::shared_ptr<CoefficientSource> make_table_source(const Case& c, const BearingSpec& b, const std::string& tables_dir,
+                                                     int spin_sign, bool clamp, TableBindingCache& cache) {
   tables::TableRequest req;
   req.name = table_name(b.definition);
   req.bearing = b.definition;
   const std::string path = tables::table_path(tables_dir, req);
-  if (!std::filesystem::exists(path))
-    throw InputError("bearings." + b.name, "needs the table " + path + " (generate it with `bullgear tables --case " +
-                                               c.source + " --out " + tables_dir + "`)");
-  const tables::Table table = tables::read_table(path);
+  std::shared_ptr<const tables::Table>& table = cache.tables[path];
+  if (!table) {
+    if (!std::filesystem::exists(path)) {
+      cache.tables.erase(path);
+      throw InputError("bearings." + b.name, "needs the table " + path + " (generate it with `bullgear tables --case " +
+                                                 c.source + " --out " + tables_dir + "`)");
+    }
+    table = std::make_shared<const tables::Table>(tables::read_table(path));
+  }
   const bool want_journal = b.is_journal();
-  if ((table.kind == tables::BearingKind::journal) != want_journal)
+  if ((table->kind == tables::BearingKind::journal) != want_journal)
     throw InputError("bearings." + b.name, path + " is a " +
                                                (want_journal ? std::string("thrust") : std::string("journal")) +
                                                " table, a " + (want_journal ? "journal" : "thrust") + " table is needed");
-  check_table_identity(table, c, b, path, tables_dir);
+  if (!cache.have_ranges) {
+    cache.ranges = bearing_operating_ranges(c, false);
+    cache.have_ranges = true;
+  }
+  check_table_identity(*table, c, b, path, tables_dir, cache.ranges);
+  // A lookup of its own per source (its clamp counter is the source's: Simulation sums them).
   auto lookup = std::make_shared<const tables::TableLookup>(tables::TableLookup::from_table(
-      table, path, clamp ? tables::OutOfRangePolicy::clamp : tables::OutOfRangePolicy::error));
+      *table, path, clamp ? tables::OutOfRangePolicy::clamp : tables::OutOfRangePolicy::error));
   return std::make_shared<TableSource>(lookup, want_journal, spin_sign);
 }
 
