@@ -16,6 +16,19 @@ struct BearingCoefficients {
   double c[2][2] = {{0, 0}, {0, 0}};
 };
 
+// Where a source is evaluated, for a caller that has more than evaluate() takes: ln_speed =
+// std::log(speed_rpm) computed once for all sources of a shaft (NaN: not given), and the load
+// direction as (cos, sin) = (F_y, F_z) / |F| instead of an angle (direction_given; the instantaneous
+// load, docs/performance/dynamics.md), which saves an atan2 and a sincos per journal.
+struct OperatingPoint {
+  double speed_rpm = 0.0;
+  double ln_speed = std::numeric_limits<double>::quiet_NaN();
+  double load_n = 0.0;
+  double load_angle_rad = 0.0;       // used when !direction_given
+  bool direction_given = false;
+  double cos_psi = 1.0, sin_psi = 0.0;  // used when direction_given
+};
+
 class CoefficientSource {
  public:
   virtual ~CoefficientSource() = default;
@@ -24,6 +37,8 @@ class CoefficientSource {
   // speed_rpm: shaft speed; load_n: static load magnitude; load_angle_rad: its direction from +y to +z.
   virtual void evaluate(double speed_rpm, double load_n, double load_angle_rad, BearingCoefficients& out) const = 0;
   virtual long clamped_count() const { return 0; }
+  // The same at an OperatingPoint. Default: evaluate() with the angle (atan2 of a given direction).
+  virtual void evaluate_at(const OperatingPoint& p, BearingCoefficients& out) const;
 };
 
 class ConstantSource final : public CoefficientSource {
@@ -31,6 +46,7 @@ class ConstantSource final : public CoefficientSource {
   explicit ConstantSource(const BearingCoefficients& c) : c_(c) {}
   bool is_constant() const override { return true; }
   void evaluate(double, double, double, BearingCoefficients& out) const override { out = c_; }
+  void evaluate_at(const OperatingPoint&, BearingCoefficients& out) const override { out = c_; }
 
  private:
   BearingCoefficients c_;
@@ -45,6 +61,9 @@ class TableSource final : public CoefficientSource {
   TableSource(std::shared_ptr<const tables::TableLookup> table, bool journal, int spin_sign);
   bool is_constant() const override { return false; }
   void evaluate(double speed_rpm, double load_n, double load_angle_rad, BearingCoefficients& out) const override;
+  // ln_speed, when given, is used as the table's log speed (the same bits as its own std::log, so the
+  // same values); a given direction is rotated with directly (differs from cos(atan2) in the last bits).
+  void evaluate_at(const OperatingPoint& p, BearingCoefficients& out) const override;
   long clamped_count() const override;
 
  private:
@@ -61,6 +80,7 @@ class FrozenSource final : public CoefficientSource {
   FrozenSource(const CoefficientSource& inner, double speed_rpm, double load_n, double load_angle_rad);
   bool is_constant() const override { return true; }
   void evaluate(double, double, double, BearingCoefficients& out) const override { out = c_; }
+  void evaluate_at(const OperatingPoint&, BearingCoefficients& out) const override { out = c_; }
 
  private:
   BearingCoefficients c_;

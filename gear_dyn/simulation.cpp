@@ -74,8 +74,13 @@ struct Simulation::Impl {
   double mesh_omega(double r) const { return rpm_to_rad_s(r) * sys.input_teeth; }
 
   // Magnitude and direction of the loads on a gear's left and right journals, and the thrust load.
+  // Static: the direction as an angle (atan2). Instantaneous: as (cos, sin) = components / magnitude,
+  // which saves an atan2 and a sincos per journal and step and differs from cos(atan2) only in the
+  // last bits (tested; docs/performance/dynamics.md).
   struct SupportLoads {
     double left = 0, left_angle = 0, right = 0, right_angle = 0, axial = 0;
+    bool direction = false;  // left_dir, right_dir given instead of the angles
+    double left_dir[2] = {1.0, 0.0}, right_dir[2] = {1.0, 0.0};
   };
   SupportLoads support_loads(int g, bool use_dynamic) const {
     const GearModel& gm = sys.gears[g];
@@ -83,8 +88,20 @@ struct Simulation::Impl {
     double mo[2] = {gm.load_moment[0], gm.load_moment[1]};
     if (use_dynamic) add_dynamic_support_load(g, f, mo);
     const BearingLoads bl = split_bearing_loads(gm, f, mo);
-    return {std::hypot(bl.left[0], bl.left[1]), std::atan2(bl.left[1], bl.left[0]), std::hypot(bl.right[0], bl.right[1]),
-            std::atan2(bl.right[1], bl.right[0]), bl.axial};
+    if (!use_dynamic)
+      return {std::hypot(bl.left[0], bl.left[1]), std::atan2(bl.left[1], bl.left[0]), std::hypot(bl.right[0], bl.right[1]),
+              std::atan2(bl.right[1], bl.right[0]), bl.axial};
+    SupportLoads ld;
+    ld.direction = true;
+    ld.left = std::hypot(bl.left[0], bl.left[1]);
+    ld.right = std::hypot(bl.right[0], bl.right[1]);
+    ld.axial = bl.axial;
+    auto unit = [](const double* v, double norm, double* dir) {
+      if (norm > 0.0 && std::isfinite(norm)) dir[0] = v[0] / norm, dir[1] = v[1] / norm;  // else atan2(0, 0) = 0's (1, 0)
+    };
+    unit(bl.left, ld.left, ld.left_dir);
+    unit(bl.right, ld.right, ld.right_dir);
+    return ld;
   }
   // The static loads depend only on the case and the condition: computed once (the same arithmetic as
   // support_loads(g, false), so the same bits).
@@ -112,16 +129,31 @@ struct Simulation::Impl {
       const double shaft_rpm = r_in * gm.speed_ratio;
       BearingCoefficients cL, cR, cT;
       auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
-      src[g][0]->evaluate(shaft_rpm, ld.left, ld.left_angle, cL);
+      // One log of the shaft speed for the gear's three lookups (the tables take it as their own).
+      OperatingPoint p;
+      p.speed_rpm = shaft_rpm;
+      p.ln_speed = std::log(shaft_rpm);
+      p.direction_given = ld.direction;
+      auto at = [&](double load, double angle, const double* dir) -> const OperatingPoint& {
+        p.load_n = load;
+        p.load_angle_rad = angle;
+        p.cos_psi = dir[0];
+        p.sin_psi = dir[1];
+        return p;
+      };
+      src[g][0]->evaluate_at(at(ld.left, ld.left_angle, ld.left_dir), cL);
       // Both journals of the same definition at the same load: the same values.
-      if (opt.reuse_coefficients && same_journals[g] && same(ld.left, ld.right) && same(ld.left_angle, ld.right_angle)) {
+      if (opt.reuse_coefficients && same_journals[g] && same(ld.left, ld.right) && same(ld.left_angle, ld.right_angle) &&
+          same(ld.left_dir[0], ld.right_dir[0]) && same(ld.left_dir[1], ld.right_dir[1])) {
         cR = cL;
         stats.coefficient_updates += 2;
       } else {
-        src[g][1]->evaluate(shaft_rpm, ld.right, ld.right_angle, cR);
+        src[g][1]->evaluate_at(at(ld.right, ld.right_angle, ld.right_dir), cR);
         stats.coefficient_updates += 3;
       }
-      src[g][2]->evaluate(shaft_rpm, ld.axial, 0.0, cT);
+      p.direction_given = false;  // a thrust bearing has no direction
+      const double none[2] = {1.0, 0.0};
+      src[g][2]->evaluate_at(at(ld.axial, 0.0, none), cT);
       sup[g] = combine_support(m2(cL.k), m2(cL.c), m2(cR.k), m2(cR.c), cT.k[0][0], cT.c[0][0], shafts[g], gm.shaft_l,
                                gm.support_model);
       // Dimensionless blocks.
@@ -250,6 +282,13 @@ struct Simulation::Impl {
   }
 
   void check_state() const {
+    // Branch-free first (the loop vectorises; this runs at every step): a NaN or infinite q or v, or
+    // an arc beyond the limit, fails one of the comparisons. Then the loop below names the DOF.
+    bool ok = true;
+    const double big = std::numeric_limits<double>::max();
+    for (int i = 0; i < n; ++i)
+      ok &= (std::abs(nmk.q[i]) <= big) & (std::abs(nmk.v[i]) <= big) & (bc * std::abs(nmk.q[i]) <= opt.divergence_limit_m);
+    if (ok) return;
     for (int i = 0; i < n; ++i) {
       const double arc = bc * std::abs(nmk.q[i]);  // m, or m of arc on the base circle
       if (!std::isfinite(nmk.q[i]) || !std::isfinite(nmk.v[i]) || arc > opt.divergence_limit_m) {

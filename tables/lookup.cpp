@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "common/errors.hpp"
@@ -271,11 +272,19 @@ void TableLookup::prepare_load(double load_n, LoadSlice& slice) const {
 }
 
 void TableLookup::evaluate(double speed_rpm, LoadSlice& slice, CoefficientSet& out) const {
+  evaluate(speed_rpm, std::numeric_limits<double>::quiet_NaN(), slice, out);
+}
+
+// ln_speed NaN: not given (computed here).
+void TableLookup::evaluate(double speed_rpm, double ln_speed, LoadSlice& slice, CoefficientSet& out) const {
   if (slice.owner != this) throw std::logic_error("table " + name_ + ": LoadSlice prepared for another table");
   bool clamped = slice.load_clamped;
+  const double given = speed_rpm;
   speed_rpm = checked_speed(speed_rpm, clamped);
   if (clamped) clamped_->fetch_add(1, std::memory_order_relaxed);
-  const double x = std::clamp(std::log(speed_rpm), x_.t.front(), x_.t.back());
+  // The caller's log only for the speed it was taken of (a clamped speed has its own).
+  const double ln = (speed_rpm == given && !std::isnan(ln_speed)) ? ln_speed : std::log(speed_rpm);
+  const double x = std::clamp(ln, x_.t.front(), x_.t.back());
   const int i = x_.cell(x);
   const double tx = (x - x_.t[i]) * x_.inv_h[i];
   double res[kMaxChannels];

@@ -54,6 +54,9 @@ class TableLookup {
   };
   void prepare_load(double load_n, LoadSlice& slice) const;
   void evaluate(double speed_rpm, LoadSlice& slice, CoefficientSet& out) const;
+  // The same with ln_speed = std::log(speed_rpm) computed by the caller (once for the several
+  // tables of one shaft): used as is while the speed is in range, so the values are the same bits.
+  void evaluate(double speed_rpm, double ln_speed, LoadSlice& slice, CoefficientSet& out) const;
   // ... (implementation-defined members follow)
 
   // Builds the lookup from a table in memory (from_file = read_table + from_table). source names

@@ -181,6 +181,93 @@ TEST_CASE("a table of other solver options, another bearing or too narrow a rang
   std::filesystem::remove_all(dir);
 }
 
+// With the instantaneous bearing load the direction of a journal's load reaches the lookup as
+// (cos, sin) = (F_y, F_z) / |F| instead of as atan2(F_z, F_y), whose cos and sin were taken again:
+// a change in the last bits only (docs/performance/dynamics.md). Here both are evaluated for the
+// same loads on a table whose eight coefficients all differ and vary with speed and load, in every
+// quadrant and on the axes, for both spin directions: every matrix agrees to 1e-14 of its largest
+// entry. The shaft's log speed given by the caller (one per gear) is used as the table's own: the
+// same bits.
+TEST_CASE("a load direction given as components gives the angle's coefficients to round-off") {
+  const std::string path = std::string(BULLGEAR_SOURCE_DIR) + "/cases/igc_paper.json";
+  const Case c = load_case(path);
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("bullgear_direction_tables_test_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  auto vary = [](tables::Table& t) {
+    const auto& q = tables::quantities(t.kind);
+    for (size_t k = 0; k < q.size(); ++k)
+      for (int p = 0; p < t.points(); ++p) {
+        const double s = t.speed_rpm[p % t.n_speed()] / t.speed_rpm[0], w = t.load_n[p / t.n_speed()] / t.load_n[0];
+        const double base = std::string(q[k].name).rfind("c_", 0) == 0 ? kJc : kJ;
+        double& v = t.values[k][p];
+        v = base * (0.3 + 0.1 * double(k)) * (1.0 + 0.2 * std::log(s)) * std::pow(w, 0.3);
+      }
+  };
+  int journals = 0;
+  long compared = 0;
+  double worst = 0.0;
+  for (const auto& r : table_requests(c)) {
+    write_flat_table(dir, r, vary);
+    if (r.bearing["type"] != "journal") continue;
+    const BearingSpec* found = nullptr;
+    for (const auto& [key, spec] : c.bearings)
+      if (spec.definition == r.bearing) found = &spec;
+    REQUIRE(found != nullptr);
+    const BearingSpec& b = *found;
+    ++journals;
+    for (int spin : {+1, -1}) {
+      auto angle_src = make_table_source(c, b, dir, spin, false), dir_src = make_table_source(c, b, dir, spin, false);
+      for (double fs : {0.0, 0.37, 0.81, 1.0})
+        for (double fl : {0.02, 0.5, 0.98})  // inside the range: hypot of the components may round below its edge
+          for (int a = 0; a < 40; ++a) {
+            const double speed = r.speed_min_rpm * std::pow(r.speed_max_rpm / r.speed_min_rpm, fs);
+            const double load = r.load_min_n * std::pow(r.load_max_n / r.load_min_n, fl);
+            // components of a load of that magnitude: 36 directions + the four axes
+            const double th = a < 36 ? 0.1 + a * (2.0 * 3.141592653589793 / 36) : (a - 36) * (3.141592653589793 / 2);
+            const double fy = a < 36 ? load * std::cos(th) : (a == 36 ? load : (a == 38 ? -load : 0.0));
+            const double fz = a < 36 ? load * std::sin(th) : (a == 37 ? load : (a == 39 ? -load : 0.0));
+            const double mag = std::hypot(fy, fz);
+            BearingCoefficients old_way, new_way, log_given;
+            angle_src->evaluate(speed, mag, std::atan2(fz, fy), old_way);
+            OperatingPoint p;
+            p.speed_rpm = speed;
+            p.load_n = mag;
+            p.direction_given = true;
+            p.cos_psi = fy / mag;
+            p.sin_psi = fz / mag;
+            dir_src->evaluate_at(p, new_way);
+            p.ln_speed = std::log(speed);
+            dir_src->evaluate_at(p, log_given);
+            for (int i = 0; i < 2; ++i)
+              for (int j = 0; j < 2; ++j) {
+                CHECK(std::bit_cast<std::uint64_t>(log_given.k[i][j]) == std::bit_cast<std::uint64_t>(new_way.k[i][j]));
+                CHECK(std::bit_cast<std::uint64_t>(log_given.c[i][j]) == std::bit_cast<std::uint64_t>(new_way.c[i][j]));
+              }
+            // k and c separately relative to their own largest entry
+            double ks = 0, kd = 0, cs = 0, cd = 0;
+            for (int i = 0; i < 2; ++i)
+              for (int j = 0; j < 2; ++j) {
+                ks = std::max(ks, std::abs(old_way.k[i][j]));
+                cs = std::max(cs, std::abs(old_way.c[i][j]));
+                kd = std::max(kd, std::abs(new_way.k[i][j] - old_way.k[i][j]));
+                cd = std::max(cd, std::abs(new_way.c[i][j] - old_way.c[i][j]));
+              }
+            REQUIRE(ks > 0.0);
+            REQUIRE(cs > 0.0);
+            CHECK(kd <= 1e-14 * ks);
+            CHECK(cd <= 1e-14 * cs);
+            worst = std::max({worst, kd / ks, cd / cs});
+            ++compared;
+          }
+    }
+  }
+  MESSAGE(journals << " journal tables, " << compared << " loads: worst |new - old| / max |entry| = " << worst);
+  CHECK(journals >= 3);
+  CHECK(worst > 0.0);  // the two are different arithmetic (else this test would not test the change)
+  std::filesystem::remove_all(dir);
+}
+
 // SimulationOptions::reuse_coefficients keeps the supports (and their factorisation) while the
 // lookups' inputs are bit-identical and looks up once the two journals of a gear that share a
 // definition and a load. It is the same arithmetic, so the trajectory must be the same bits as the
