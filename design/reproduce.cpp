@@ -2,7 +2,11 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -246,12 +250,32 @@ ReproduceResult run_reproduce(const ReproduceOptions& o) {
   const auto t_modes = Clock::now();
   std::vector<double> modal_rpm;
   for (double v = s.from_rpm; v <= s.to_rpm + 1e-9; v += 50.0) modal_rpm.push_back(v);
-  for (const auto& cond : r.conditions) {
-    gear_dyn::Simulation msim(*c, cond, sim);
-    gear_dyn::CampbellOptions mo;
-    mo.max_frequency_hz = 2.5 * msim.system().input_teeth * s.to_rpm / 60.0;  // up to 2.5 f_m at top speed
-    r.modes.push_back({cond, gear_dyn::campbell_diagram(msim, modal_rpm, mo)});
+  // The conditions are independent: one thread each (up to --threads), results in condition order.
+  r.modes.resize(r.conditions.size());
+  std::vector<std::exception_ptr> errors(r.conditions.size());
+  std::atomic<size_t> next{0};
+  auto modes_worker = [&] {
+    for (size_t k = next++; k < r.conditions.size(); k = next++) {
+      try {
+        gear_dyn::Simulation msim(*c, r.conditions[k], sim);
+        gear_dyn::CampbellOptions mo;
+        mo.max_frequency_hz = 2.5 * msim.system().input_teeth * s.to_rpm / 60.0;  // up to 2.5 f_m at top speed
+        r.modes[k] = {r.conditions[k], gear_dyn::campbell_diagram(msim, modal_rpm, mo)};
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t n_modes_threads = std::min<size_t>(s.threads > 0 ? static_cast<size_t>(s.threads) : hw, r.conditions.size());
+  {
+    std::vector<std::thread> pool;
+    for (size_t i = 1; i < n_modes_threads; ++i) pool.emplace_back(modes_worker);
+    modes_worker();
+    for (auto& th : pool) th.join();
   }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);  // the first condition's error, as the sequential loop threw it
   r.modes_s = seconds_since(t_modes);
   return r;
 }
