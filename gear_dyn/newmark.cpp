@@ -133,6 +133,23 @@ void NewmarkSolver::journal_residual(int g, double* rj) const {
   }
 }
 
+// p_, f_, state_new_ of mesh m at the current q, v; returns f.
+double NewmarkSolver::mesh_term(int m) {
+  const MeshTerm& t = meshes[m];
+  const int oa = 6 * t.a, ob = 6 * t.b;
+  double p = -et_[m], pd = -edt_[m];
+  for (int k = 0; k < 6; ++k) {
+    p += t.w[k] * q[oa + k] + t.w[6 + k] * q[ob + k];
+    pd += t.w[k] * v[oa + k] + t.w[6 + k] * v[ob + k];
+  }
+  const int st = contact_state(p, t.half_backlash);
+  const double f = kt_[m] * backlash_g(p, t.half_backlash) + ((st != 0 || t.damping_in_backlash) ? t.c * pd : 0.0);
+  p_[m] = p;
+  f_[m] = f;
+  state_new_[m] = st;
+  return f;
+}
+
 // r = a + C v + K q + sum u f - F, with p_, f_, state_new_ updated for the current q, v.
 void NewmarkSolver::residual(double, double, double* r) {
   for (int g = 0; g < ng_; ++g) {
@@ -157,16 +174,7 @@ void NewmarkSolver::residual(double, double, double* r) {
   for (int m = 0; m < nm_; ++m) {
     const MeshTerm& t = meshes[m];
     const int oa = 6 * t.a, ob = 6 * t.b;
-    double p = -et_[m], pd = -edt_[m];
-    for (int k = 0; k < 6; ++k) {
-      p += t.w[k] * q[oa + k] + t.w[6 + k] * q[ob + k];
-      pd += t.w[k] * v[oa + k] + t.w[6 + k] * v[ob + k];
-    }
-    const int st = contact_state(p, t.half_backlash);
-    const double f = kt_[m] * backlash_g(p, t.half_backlash) + ((st != 0 || t.damping_in_backlash) ? t.c * pd : 0.0);
-    p_[m] = p;
-    f_[m] = f;
-    state_new_[m] = st;
+    const double f = mesh_term(m);
     for (int k = 0; k < 6; ++k) {
       r[oa + k] += t.u[k] * f;
       r[ob + k] += t.u[6 + k] * f;
@@ -315,7 +323,9 @@ StepReport NewmarkSolver::step(double h, double phi, double dphi) {
         v[i] = vn_[i] + 0.5 * h * (an_[i] + a[i]);
       }
       if (any_journals_) update_journal_rates(a1);
-      residual(phi, dphi, r_.data());  // refresh p_, f_ for output
+      // p_, f_ and the contact states at the accepted state (the output, and the next step's
+      // contact-change test); the residual itself is not needed after the step.
+      for (int m = 0; m < nm_; ++m) mesh_term(m);
       for (int m = 0; m < nm_; ++m) {
         changed |= (state_new_[m] != state_[m]);
         state_[m] = state_new_[m];

@@ -72,6 +72,7 @@ class NewmarkSolver {
  private:
   void factor(double h);
   void residual(double phi, double dphi, double* r);
+  double mesh_term(int m);
   void apply_dinv(const double* r, double* y) const;
   void mesh_excitation(double phi, double dphi);
   double trig(double x, bool want_cos);
