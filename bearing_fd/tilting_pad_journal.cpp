@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bearing_fd/journal_film.hpp"
+#include "bearing_fd/thermal.hpp"
 #include "bearing_fd/tilting_pad_journal.hpp"
 #include "bearing_fd/tilting_pad_thd.hpp"
 
@@ -156,11 +157,15 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
   const double cp = pad_clearance(bearing), cb = bearing.radial_clearance_m;
   const double radius = 0.5 * bearing.diameter_m;
   const double omega = point.speed_rpm * 2.0 * kPi / 60.0;
-  const double f0 = bearing.viscosity_pa_s * omega * std::pow(radius, 4) / (cp * cp);
-  const double w_bar = point.load_n / f0;
+  // Coupled effective temperature (thd_step->coupled): mu, and with it f0, w_bar and kappa, follow
+  // the heat balance of the last evaluated state; otherwise constant.
+  const ThermalSpec* coupled = thd_step != nullptr ? thd_step->coupled : nullptr;
+  double mu = bearing.viscosity_pa_s;
+  double f0 = mu * omega * std::pow(radius, 4) / (cp * cp);
+  double w_bar = point.load_n / f0;
   const double alpha = point.load_angle_rad;
   const Eigen::Vector2d u_load(std::cos(alpha), std::sin(alpha));
-  const double kappa = g.pivot_stiffness_n_per_m * cp / f0;
+  double kappa = g.pivot_stiffness_n_per_m * cp / f0;
 
   PadSet pads(bearing, nc, na, options.max_active_set_iterations);
   const int nd = pads.dofs();
@@ -175,13 +180,64 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
 
   detail::FilmEvaluation counts;
   const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+  // Power (per unit viscosity) and flows of the whole bearing at the pads' last solves.
+  auto state_flows = [&]() {
+    detail::TiltingPadHeatFlows h;
+    for (int k = 0; k < pads.size(); ++k) {
+      const detail::JournalFilmPerformance fp = pads.pad(k).film->performance();
+      h.power_w_per_pa_s += fp.power;
+      h.inlet_flow_m3_per_s += fp.inlet_flow;
+      h.side_leakage_m3_per_s += fp.side_leakage;
+      h.trailing_flow_m3_per_s += fp.trailing_flow;
+    }
+    const double flow_scale = omega * radius * radius * cp / 12.0;
+    h.power_w_per_pa_s *= omega * omega * std::pow(radius, 4) / cp;
+    h.inlet_flow_m3_per_s *= flow_scale;
+    h.side_leakage_m3_per_s *= flow_scale;
+    h.trailing_flow_m3_per_s *= flow_scale;
+    return h;
+  };
+  // Coupled: the heat balance of the state just solved (fixed_film_effective_temperature: the flows
+  // are the state's, the power is proportional to mu; no film solve) sets the viscosity.
+  double heat_t = coupled != nullptr ? coupled->supply_temperature_c : 0.0;
+  int heat_balances = 0;
+  std::string heat_failure;
+  auto heat_balance_of_state = [&]() {
+    const detail::TiltingPadHeatFlows h = state_flows();
+    FilmHeatInput in;
+    in.inlet_flow_m3_per_s = h.inlet_flow_m3_per_s;
+    in.side_leakage_m3_per_s = h.side_leakage_m3_per_s;
+    in.trailing_flow_m3_per_s = h.trailing_flow_m3_per_s;
+    in.has_trailing_edge = true;  // every pad has one
+    const EffectiveTemperatureResult et = fixed_film_effective_temperature(*coupled, h.power_w_per_pa_s, in);
+    ++heat_balances;
+    if (!et.converged) {
+      heat_failure = et.message;  // the viscosity stays; the caller falls back to the nested loop
+      return;
+    }
+    heat_failure.clear();
+    heat_t = et.balance.effective_temperature_c;
+    mu = coupled->oil.dynamic_viscosity_pa_s(heat_t);
+    f0 = mu * omega * std::pow(radius, 4) / (cp * cp);
+    w_bar = point.load_n / f0;
+    kappa = g.pivot_stiffness_n_per_m * cp / f0;
+  };
   // Generalised force residual of state z; false if a film would close.
   // Relative position of each pad's last film solve (a repeated state is not solved again).
   std::vector<Eigen::Vector2d> solved_at(static_cast<std::size_t>(pads.size()), Eigen::Vector2d::Constant(1e300));
-  auto residual = [&](const Eigen::VectorXd& z, Eigen::VectorXd& r) {
-    if (!(pads.min_film(z) > 0.0)) return false;
+  // The residual of state z from the pads' last solves (at z).
+  auto assemble_residual = [&](const Eigen::VectorXd& z, Eigen::VectorXd& r) {
     r = Eigen::VectorXd::Zero(nd);
     r.head<2>() = w_bar * u_load;
+    for (int k = 0; k < pads.size(); ++k) {
+      const Pad& p = pads.pad(k);
+      r.head<2>() += p.force;
+      r[pads.eta_index(k)] = -p.t.dot(p.force);
+      if (pads.radial()) r[pads.u_index(k)] = -p.n.dot(p.force) - kappa * z[pads.u_index(k)];
+    }
+  };
+  auto residual = [&](const Eigen::VectorXd& z, Eigen::VectorXd& r) {
+    if (!(pads.min_film(z) > 0.0)) return false;
     for (int k = 0; k < pads.size(); ++k) {
       Pad& p = pads.pad(k);
       solved_at[static_cast<std::size_t>(k)] = pads.q_of(k, z);
@@ -190,10 +246,9 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
       counts.factorizations += e.factorizations;
       counts.converged = counts.converged && e.converged;
       p.force = e.force;
-      r.head<2>() += e.force;
-      r[pads.eta_index(k)] = -p.t.dot(e.force);
-      if (pads.radial()) r[pads.u_index(k)] = -p.n.dot(e.force) - kappa * z[pads.u_index(k)];
     }
+    if (coupled != nullptr) heat_balance_of_state();
+    assemble_residual(z, r);
     return true;
   };
   auto jacobian = [&](const Eigen::VectorXd& /*z*/) {  // -K_full at the films' current state
@@ -369,6 +424,48 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     return true;
   };
 
+  // Unloaded pads (p = 0 over the whole pad) feel no moment at any tilt past the edge of the p = 0
+  // plateau, so the equilibrium leaves their tilt undetermined, and the path of the iteration
+  // would decide their film, flows and friction. They are put at the edge itself, where the film
+  // just stops converging anywhere on the pad (an unloaded pad pushed towards converging tilts
+  // back to it). The film h = 1 - q.n(theta) diverges over the whole arc [lead, trail] iff the
+  // direction phi of q (the thinnest film) lies in [trail - 180 deg, lead]; q = a - eta t moves
+  // along a line, and increasing eta enters that range through phi = lead when the journal
+  // approaches the pad (a.n > 0) and through phi = trail - 180 deg when it recedes: the edge is
+  // the eta at which q is parallel to the leading-edge (resp. trailing-edge) direction.
+  // Returns whether a pad moved.
+  auto place_unloaded = [&](Eigen::VectorXd& zs) {
+    bool moved = false;
+    for (int k = 0; k < pads.size(); ++k) {
+      Pad& p = pads.pad(k);
+      if (p.force.norm() > 1e-14 * (w_bar + 1.0)) continue;
+      Eigen::VectorXd zt = zs;
+      zt[pads.eta_index(k)] = 0.0;
+      const Eigen::Vector2d a = pads.q_of(k, zt);
+      const double pivot = std::atan2(p.n[1], p.n[0]);
+      const double arc = g.pad_arc_deg * kPi / 180.0;
+      const bool approach = a.dot(p.n) > 0.0;
+      const double edge = approach ? pivot - g.pivot_offset * arc : pivot + (1.0 - g.pivot_offset) * arc;
+      const Eigen::Vector2d u(std::cos(edge), std::sin(edge)), u_perp(-std::sin(edge), std::cos(edge));
+      const double den = p.t.dot(u_perp);  // cos(edge - pivot) > 0: both edges lie within 90 deg
+      if (!(den > 0.0)) continue;
+      zt[pads.eta_index(k)] = a.dot(u_perp) / den;
+      const Eigen::Vector2d q = pads.q_of(k, zt);
+      if (!((approach ? 1.0 : -1.0) * q.dot(u) >= 0.0) || !(p.film->min_film(q) > film_floor)) continue;
+      const detail::FilmEvaluation ev = p.film->solve(q, zero);
+      counts.active_set_iterations += ev.active_set_iterations;
+      counts.factorizations += ev.factorizations;
+      if (ev.force.norm() > 1e-14 * (w_bar + 1.0)) {  // not pressure-free after all: keep the tilt found
+        p.film->solve(pads.q_of(k, zs), zero);
+        continue;
+      }
+      if (zs[pads.eta_index(k)] != zt[pads.eta_index(k)]) moved = true;
+      zs[pads.eta_index(k)] = zt[pads.eta_index(k)];
+      p.force = ev.force;
+    }
+    return moved;
+  };
+
   Eigen::VectorXd r;
   if (fixed != nullptr) {
     z.head<2>() = *fixed;
@@ -416,7 +513,10 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     // Its error against this grid is O(1 %): a tighter coarse equilibrium buys nothing here.
     coarse.force_tolerance = std::max(options.force_tolerance, 1e-6);
     Eigen::VectorXd zc;
-    const JournalResult rc = solve_impl(bearing, point, coarse, warm_start, nullptr, nullptr, true, &zc, false);
+    detail::TiltingPadThdStep coarse_step;  // coupled: the predictor is coupled too
+    coarse_step.coupled = coupled;
+    const JournalResult rc = solve_impl(bearing, point, coarse, warm_start, nullptr, nullptr, true, &zc, false,
+                                        coupled != nullptr ? &coarse_step : nullptr);
     counts.active_set_iterations += rc.active_set_iterations;
     counts.factorizations += rc.factorizations;
     if (rc.converged && zc.size() == nd && pads.min_film(zc) > film_floor) {
@@ -430,6 +530,15 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
   double rnorm = r.norm() / w_bar;
   int at_limit = 0;
   bool capacity_exceeded = false;
+  // Coupled: the residual's journal rows w_bar(z) u + F(z) have the Jacobian dF/dz + u grad(w_bar)^T;
+  // grad(w_bar) (through the temperature's dependence on the state) is not available from the films,
+  // so it is estimated by Broyden rank-one updates from the accepted steps (from 0, the isothermal
+  // Jacobian), as the fixed-geometry journal's coupled equilibrium. Only the path changes.
+  Eigen::VectorXd grad_w = Eigen::VectorXd::Zero(nd);
+  // Coupled: placing the unloaded pads (below) changes their flows and power, so the balance and the
+  // equilibrium are re-solved from the placed state until placing changes nothing the residual sees.
+  constexpr int kCoupledPlacementRounds = 6;
+  for (int round = 0;; ++round) {
   for (int it = 0;; ++it) {
     if (rnorm < options.force_tolerance) {
       res.converged = true;
@@ -441,7 +550,7 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
       break;
     }
     ++res.equilibrium_iterations;
-    const Eigen::MatrixXd j = jacobian(z);
+    Eigen::MatrixXd j = jacobian(z);
     // Pads without pressure (unloaded) keep their tilt: their rows are zero. A pad whose moment
     // slope has the wrong sign is off the load-carrying branch: it is settled on its own below.
     std::vector<int> active;
@@ -457,6 +566,7 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
       else if (std::abs(r[i]) > 1e-3 * options.force_tolerance * w_bar)
         unsettled.push_back((i - 2) / (pads.radial() ? 2 : 1));
     }
+    if (coupled != nullptr) j.topRows<2>() += u_load * grad_w.transpose();
     const int na_ = static_cast<int>(active.size());
     Eigen::MatrixXd ja(na_, na_);
     Eigen::VectorXd ra(na_);
@@ -495,6 +605,8 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
         if (had_pressure[static_cast<std::size_t>(k)] && !(pads.pad(k).force.norm() > 1e-14 * (w_bar + 1.0))) return true;
       return false;
     };
+    const Eigen::VectorXd z_before = z;
+    const double w_bar_before = w_bar;
     Eigen::VectorXd z_new = z + lambda * step, r_new;
     bool ok = residual(z_new, r_new) && !lost_pressure();
     double rn_new = ok ? r_new.norm() / w_bar : 1e300;
@@ -516,6 +628,36 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     if (!unsettled.empty()) residual(z, r_new);
     r = r_new;
     rnorm = r.norm() / w_bar;
+    if (coupled != nullptr) {
+      // The unloaded pads' tilts are free (no moment) but their flows and power are not: kept at
+      // their plateau edge (as after convergence) so that the balance sees the state it converges to.
+      if (place_unloaded(z)) {
+        heat_balance_of_state();
+        assemble_residual(z, r);
+        rnorm = r.norm() / w_bar;
+      }
+      const Eigen::VectorXd dz = z - z_before;
+      const double dz2 = dz.squaredNorm();
+      if (dz2 > 0.0) grad_w += ((w_bar - w_bar_before) - grad_w.dot(dz)) / dz2 * dz;
+    }
+  }
+  if (coupled == nullptr || !res.converged || capacity_exceeded) break;
+  if (!place_unloaded(z)) break;
+  residual(z, r);  // the placed pads' flows and power: a new balance, a new load parameter
+  rnorm = r.norm() / w_bar;
+  if (rnorm < options.force_tolerance) break;
+  res.converged = false;
+  if (round + 1 >= kCoupledPlacementRounds) {
+    res.message = "effective temperature: placing the unloaded pads did not settle in " +
+                  std::to_string(kCoupledPlacementRounds) + " rounds (residual " + format_number(rnorm) + " of the load)";
+    break;
+  }
+  }
+  if (thd_step != nullptr) {
+    thd_step->temperature_c = heat_t;
+    thd_step->heat_balances = heat_balances;
+    thd_step->coupled_newton = res.equilibrium_iterations;
+    thd_step->heat_message = heat_failure;
   }
   if (predicted && !res.converged) {
     // The predicted start failed on this grid (including a capacity limit hit on the way): the
@@ -527,7 +669,10 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     }
     JournalResult again = solve_impl(bearing, point, options, warm_start, nullptr, nullptr, false, end_z, coefficients,
                                      thd_step != nullptr ? &cold : nullptr);
-    if (thd_step != nullptr) thd_step->change = cold.change;
+    if (thd_step != nullptr) {  // its outputs (change; coupled: the balance)
+      cold.start_z = thd_step->start_z;
+      *thd_step = cold;
+    }
     again.active_set_iterations += counts.active_set_iterations;
     again.factorizations += counts.factorizations;
     return again;
@@ -562,41 +707,8 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     return res;
   }
 
-  // Unloaded pads (p = 0 over the whole pad) feel no moment at any tilt past the edge of the p = 0
-  // plateau, so the equilibrium leaves their tilt undetermined, and the path of the iteration
-  // would decide their film, flows and friction. They are put at the edge itself, where the film
-  // just stops converging anywhere on the pad (an unloaded pad pushed towards converging tilts
-  // back to it). The film h = 1 - q.n(theta) diverges over the whole arc [lead, trail] iff the
-  // direction phi of q (the thinnest film) lies in [trail - 180 deg, lead]; q = a - eta t moves
-  // along a line, and increasing eta enters that range through phi = lead when the journal
-  // approaches the pad (a.n > 0) and through phi = trail - 180 deg when it recedes: the edge is
-  // the eta at which q is parallel to the leading-edge (resp. trailing-edge) direction.
-  for (int k = 0; k < pads.size(); ++k) {
-    Pad& p = pads.pad(k);
-    if (p.force.norm() > 1e-14 * (w_bar + 1.0)) continue;
-    Eigen::VectorXd zt = z;
-    zt[pads.eta_index(k)] = 0.0;
-    const Eigen::Vector2d a = pads.q_of(k, zt);
-    const double pivot = std::atan2(p.n[1], p.n[0]);
-    const double arc = g.pad_arc_deg * kPi / 180.0;
-    const bool approach = a.dot(p.n) > 0.0;
-    const double edge = approach ? pivot - g.pivot_offset * arc : pivot + (1.0 - g.pivot_offset) * arc;
-    const Eigen::Vector2d u(std::cos(edge), std::sin(edge)), u_perp(-std::sin(edge), std::cos(edge));
-    const double den = p.t.dot(u_perp);  // cos(edge - pivot) > 0: both edges lie within 90 deg
-    if (!(den > 0.0)) continue;
-    zt[pads.eta_index(k)] = a.dot(u_perp) / den;
-    const Eigen::Vector2d q = pads.q_of(k, zt);
-    if (!((approach ? 1.0 : -1.0) * q.dot(u) >= 0.0) || !(p.film->min_film(q) > film_floor)) continue;
-    const detail::FilmEvaluation ev = p.film->solve(q, zero);
-    counts.active_set_iterations += ev.active_set_iterations;
-    counts.factorizations += ev.factorizations;
-    if (ev.force.norm() > 1e-14 * (w_bar + 1.0)) {  // not pressure-free after all: keep the tilt found
-      p.film->solve(pads.q_of(k, z), zero);
-      continue;
-    }
-    z[pads.eta_index(k)] = zt[pads.eta_index(k)];
-    p.force = ev.force;
-  }
+  // Unloaded pads: placed at the edge of their p = 0 plateau (place_unloaded, above).
+  if (coupled == nullptr) place_unloaded(z);
 
   if (thd_step != nullptr && end_z != nullptr) *end_z = z;  // with the unloaded pads placed
   if (thd_update) {  // the energy equations at this equilibrium give the next field
@@ -604,22 +716,7 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
     for (int k = 0; k < pads.size(); ++k) films.push_back(pads.pad(k).film.get());
     thd_step->change = thd_step->thd->update(films);
   }
-  if (heat_flows) {  // effective_temperature: the heat balance's input at this state
-    detail::TiltingPadHeatFlows h;
-    for (int k = 0; k < pads.size(); ++k) {
-      const detail::JournalFilmPerformance fp = pads.pad(k).film->performance();
-      h.power_w_per_pa_s += fp.power;
-      h.inlet_flow_m3_per_s += fp.inlet_flow;
-      h.side_leakage_m3_per_s += fp.side_leakage;
-      h.trailing_flow_m3_per_s += fp.trailing_flow;
-    }
-    const double flow_scale = omega * radius * radius * cp / 12.0;
-    h.power_w_per_pa_s *= omega * omega * std::pow(radius, 4) / cp;
-    h.inlet_flow_m3_per_s *= flow_scale;
-    h.side_leakage_m3_per_s *= flow_scale;
-    h.trailing_flow_m3_per_s *= flow_scale;
-    *thd_step->flows = h;
-  }
+  if (heat_flows) *thd_step->flows = state_flows();  // effective_temperature: the balance's input at this state
   if (!coefficients) {
     res.active_set_iterations = counts.active_set_iterations;
     res.factorizations = counts.factorizations;
@@ -632,7 +729,7 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
   sol.whirl_ratio = options.whirl_ratio;
   Eigen::MatrixXd kbar = Eigen::MatrixXd::Zero(nd, nd), cbar = Eigen::MatrixXd::Zero(nd, nd);
   const double p_scale = f0 / (radius * radius);
-  const double power_scale = bearing.viscosity_pa_s * omega * omega * std::pow(radius, 4) / cp;
+  const double power_scale = mu * omega * omega * std::pow(radius, 4) / cp;
   const double flow_scale = omega * radius * radius * cp / 12.0;
   const double r_pivot = radius + cp + g.pad_thickness_m;
   sol.dof_names = {"journal_y", "journal_z"};
@@ -695,8 +792,11 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
   res.friction_torque_n_m = res.power_loss_w / omega;
   res.friction_coefficient = res.friction_torque_n_m / (radius * point.load_n);
   // The film's viscosity (isothermal; thd and effective_temperature overwrite the thermal fields).
-  res.viscosity_pa_s = bearing.viscosity_pa_s;
+  res.viscosity_pa_s = mu;
   res.thermal_iterations = 1;
+  if (coupled != nullptr)
+    res.sommerfeld_number = mu * (point.speed_rpm / 60.0) * bearing.length_m * bearing.diameter_m / point.load_n *
+                            std::pow(radius / cb, 2);
   const double t_supply =
       bearing.thermal.has_oil ? bearing.thermal.supply_temperature_c : std::numeric_limits<double>::quiet_NaN();
   res.supply_temperature_c = res.inlet_temperature_c = res.effective_temperature_c = res.outlet_temperature_c =

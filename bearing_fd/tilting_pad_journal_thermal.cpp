@@ -4,9 +4,20 @@
 // At a fixed state z (journal position and pad tilts, C_p units) the nondimensional pad films do not
 // depend on the viscosity: the flows are fixed and the power loss is proportional to mu, so the heat
 // balance of that state, T = T_eff(mu(T)), is a scalar equation solved without any film solve
-// (fixed_film_effective_temperature). The state itself depends on mu through the load parameter
-// W / (mu omega R^4 / C_p^2) only, and weakly: the map G(T) = (the balance at the equilibrium of
-// mu(T)) has a small slope, and its fixed point T = G(T) is found by the secant method, each
+// (fixed_film_effective_temperature).
+//
+// Coupled solve (the default path): ONE pad equilibrium in which every evaluation of the state is
+// followed by that state's balance, which sets the viscosity and so the load parameter
+// W / (mu omega R^4 / C_p^2) the next Newton step aims at (tilting_pad_journal.cpp, as the
+// fixed-geometry journal's coupled equilibrium; the coarse-grid predictor is coupled too; the
+// unloaded pads are kept at their plateau edge, since their flows and power enter the balance).
+// Converged: force residual below the options' tolerance with the balance exact (1e-10 degC) at the
+// final state, so mu = mu(T_eff) of the reported balance; then the coefficients and the pad
+// reduction at that viscosity, the temperature frozen in the perturbation.
+//
+// Nested solve (fallback when the coupled one fails: capacity, a failing balance, more Newton states
+// than max_iterations): the map G(T) = (the balance at the equilibrium of mu(T)) has a small slope,
+// and its fixed point T = G(T) is found by the secant method, each
 // evaluation a pad equilibrium warm-started from the previous state (the first one at the supply
 // viscosity is the isothermal equilibrium, with its coarse-grid predictor). While the balance is
 // more than 0.01 K from its fixed point the equilibria stop at a force residual of 1e-6 of the load
@@ -24,9 +35,27 @@
 
 namespace bullgear::bearing_fd::detail {
 
-JournalResult solve_tilting_pad_effective_temperature(const JournalBearing& bearing, const JournalOperatingPoint& point,
-                                                      const JournalOptions& options,
-                                                      const JournalWarmStart* warm_start) {
+namespace {
+
+// The reported balance from the reported power and flows (exactly those of the result) at the
+// film's temperature t.
+void report_balance(const ThermalSpec& th, double t, JournalResult& r) {
+  FilmHeatInput in;
+  in.power_w = r.power_loss_w;
+  in.inlet_flow_m3_per_s = r.inlet_flow_m3_per_s;
+  in.side_leakage_m3_per_s = r.side_leakage_m3_per_s;
+  in.trailing_flow_m3_per_s = r.groove_outflow_m3_per_s;
+  in.has_trailing_edge = true;
+  const HeatBalance hb = heat_balance(th, in, t);
+  r.supply_temperature_c = th.supply_temperature_c;
+  r.inlet_temperature_c = hb.inlet_temperature_c;
+  r.effective_temperature_c = hb.effective_temperature_c;
+  r.outlet_temperature_c = r.max_temperature_c = hb.outlet_temperature_c;  // as the fixed-geometry model
+}
+
+// The nested iteration: the secant loop on G(T) above, each evaluation a pad equilibrium.
+JournalResult solve_nested(const JournalBearing& bearing, const JournalOperatingPoint& point,
+                           const JournalOptions& options, const JournalWarmStart* warm_start) {
   const ThermalSpec& th = bearing.thermal;
   JournalBearing b = bearing;  // b.viscosity_pa_s: the film's viscosity of the current equilibrium
   Eigen::VectorXd z, z_new;
@@ -125,18 +154,31 @@ JournalResult solve_tilting_pad_effective_temperature(const JournalBearing& bear
     }
     return r;
   }
-  // The reported balance from the reported power and flows (exactly those of the result).
-  FilmHeatInput in;
-  in.power_w = r.power_loss_w;
-  in.inlet_flow_m3_per_s = r.inlet_flow_m3_per_s;
-  in.side_leakage_m3_per_s = r.side_leakage_m3_per_s;
-  in.trailing_flow_m3_per_s = r.groove_outflow_m3_per_s;
-  in.has_trailing_edge = true;
-  const HeatBalance hb = heat_balance(th, in, t);
-  r.inlet_temperature_c = hb.inlet_temperature_c;
-  r.effective_temperature_c = hb.effective_temperature_c;
-  r.outlet_temperature_c = r.max_temperature_c = hb.outlet_temperature_c;  // as the fixed-geometry model
+  report_balance(th, t, r);
   return r;  // film viscosity mu(t), |t - effective_temperature_c| < temperature_tolerance_c
+}
+
+}  // namespace
+
+JournalResult solve_tilting_pad_effective_temperature(const JournalBearing& bearing, const JournalOperatingPoint& point,
+                                                      const JournalOptions& options,
+                                                      const JournalWarmStart* warm_start) {
+  const ThermalSpec& th = bearing.thermal;
+  // Coupled: one equilibrium (with its coupled coarse-grid predictor) in which every evaluation of the
+  // state is followed by that state's balance (tilting_pad_journal.cpp); the coefficients at its end.
+  JournalBearing b = bearing;
+  b.viscosity_pa_s = th.oil.dynamic_viscosity_pa_s(th.supply_temperature_c);  // until the first balance
+  TiltingPadThdStep step;
+  step.coupled = &th;
+  JournalResult r = tilting_pad_equilibrium(b, point, options, warm_start, true, step);
+  if (r.converged && step.heat_message.empty() && step.coupled_newton + 1 <= th.max_iterations) {
+    r.thermal_iterations = step.coupled_newton + 1;
+    report_balance(th, step.temperature_c, r);
+    return r;  // film viscosity mu(t), t = the balance of the final state to 1e-10 degC
+  }
+  // Anything else (the load exceeds the capacity, a balance that fails, too many iterations): the
+  // nested iteration decides and reports, as before the coupled solve existed.
+  return solve_nested(bearing, point, options, warm_start);
 }
 
 }  // namespace bullgear::bearing_fd::detail

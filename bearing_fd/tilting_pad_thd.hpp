@@ -104,6 +104,15 @@ struct TiltingPadThdStep {
   bool update = false;                       // after a converged equilibrium: change = thd->update(pad films)
   double change = 0.0;
   TiltingPadHeatFlows* flows = nullptr;      // if set: receives the power and flows of a converged equilibrium
+  // effective_temperature solved inside the Newton iteration (tilting_pad_journal_thermal.cpp): every
+  // evaluation of the state is followed by the heat balance of that state, which sets the viscosity
+  // (and so the load parameter) of the residual. Out: the converged balance's temperature, the
+  // evaluations (heat balances) and the Newton iterations of the final grid, a balance's failure.
+  const ThermalSpec* coupled = nullptr;
+  double temperature_c = 0.0;
+  int heat_balances = 0;
+  int coupled_newton = 0;
+  std::string heat_message;
 };
 
 // The tilting-pad solver (tilting_pad_journal.cpp) at the field of step.thd: the equilibrium only
