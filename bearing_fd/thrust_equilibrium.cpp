@@ -112,8 +112,10 @@ ThrustResult solve_tilting(const ThrustBearing& b, double speed_rpm, double load
     const double m = point ? std::hypot(f.pitch_moment_nm, f.roll_moment_nm) : std::abs(f.pitch_moment_nm);
     return m / (std::abs(f.load_n) * len);
   };
+  // Without the damping solves: only K enters the Newton steps; the damping of the accepted state
+  // (the model's last evaluation) is added once, below, on the same factorisation.
   auto evaluate = [&](const ThrustPadPosition& p) {
-    ThrustPadFilm f = model.evaluate(speed_rpm, p, true, false);
+    ThrustPadFilm f = model.evaluate(speed_rpm, p, false, false);
     r.active_set_iterations += f.active_set_iterations;
     return f;
   };
@@ -177,6 +179,7 @@ ThrustResult solve_tilting(const ThrustBearing& b, double speed_rpm, double load
                 " iterations (residual " + format_number(res) + ")";
     return r;
   }
+  model.add_damping(pad);  // pad is the model's last evaluation (accepted with the last line search)
   // The load fixes the scale: W ~ h^-2 at fixed shape.
   rescale(pad, pos, std::sqrt(pad.load_n / w_pad));
   r.load_n = load_n;
@@ -203,7 +206,7 @@ ThrustResult solve_taper(const ThrustBearing& b, double speed_rpm, double load_n
   ThrustPadFilm pad;
   double res = 1e300;
   for (int it = 0; it <= o.max_equilibrium_iterations; ++it) {
-    pad = model.evaluate(speed_rpm, pos, true, false);
+    pad = model.evaluate(speed_rpm, pos, false, false);  // damping added at the converged film, below
     r.active_set_iterations += pad.active_set_iterations;
     if (!pad.converged || !(pad.load_n > 0.0) || !(pad.stiffness(0, 0) > 0.0)) {
       r.message = "land film " + format_number(pos.film_thickness_m) + " m: " +
@@ -232,6 +235,7 @@ ThrustResult solve_taper(const ThrustBearing& b, double speed_rpm, double load_n
                 " iterations (residual " + format_number(res) + ")";
     return r;
   }
+  model.add_damping(pad);  // the last evaluation is the converged land film
   r.load_n = load_n;
   r.film_thickness_pivot_m = pos.film_thickness_m;
   fill_coefficients(b, pad, o.whirl_ratio * rpm_to_rad_s(speed_rpm), r);

@@ -86,16 +86,44 @@ PadFilm make_film(const ThrustBearing& b, const ThrustPadPosition& position) {
   return f;
 }
 
+bool ModeTrig::find(double t, double& s, double& c) const {
+  const auto it = std::lower_bound(theta.begin(), theta.end(), t);
+  if (it == theta.end() || *it != t) return false;
+  const auto i = static_cast<std::size_t>(it - theta.begin());
+  s = sin_pt[i];
+  c = cos_tp[i];
+  return true;
+}
+
+std::shared_ptr<const ModeTrig> make_mode_trig(const SectorGrid& g, double theta_p) {
+  auto m = std::make_shared<ModeTrig>();
+  m->theta = g.theta_f;
+  m->theta.insert(m->theta.end(), g.theta_c.begin(), g.theta_c.end());
+  std::sort(m->theta.begin(), m->theta.end());
+  m->theta.erase(std::unique(m->theta.begin(), m->theta.end()), m->theta.end());
+  for (double t : m->theta) {
+    m->sin_pt.push_back(std::sin(theta_p - t));
+    m->cos_tp.push_back(std::cos(t - theta_p));
+  }
+  return m;
+}
+
 double PadFilm::phi(int k, double theta, double r) const {
+  if (k == 0) return 1.0;
+  double s = 0.0, c = 0.0;
+  if (trig && trig->find(theta, s, c)) return k == 1 ? r * s : r * c - r_p;
   switch (k) {
-    case 0: return 1.0;
     case 1: return r * std::sin(theta_p - theta);
     default: return r * std::cos(theta - theta_p) - r_p;
   }
 }
 
 double PadFilm::h(double theta, double r) const {
-  if (kind == ThrustKind::tilting_pad) return q[0] + q[1] * phi(1, theta, r) + q[2] * phi(2, theta, r);
+  if (kind == ThrustKind::tilting_pad) {
+    double s = 0.0, c = 0.0;
+    if (trig && trig->find(theta, s, c)) return q[0] + q[1] * (r * s) + q[2] * (r * c - r_p);
+    return q[0] + q[1] * phi(1, theta, r) + q[2] * phi(2, theta, r);
+  }
   if (r < r_lip_inner || r > r_lip_outer || theta >= theta_taper) return q[0];
   return q[0] + depth * (1.0 - theta / theta_taper);
 }

@@ -3,6 +3,7 @@
 // films / a reference film h_s). Cell-centred finite volumes; cell faces are placed on every
 // geometric break (taper end, seal lips) so that film jumps and kinks sit on faces.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "bearing_fd/thrust.hpp"
@@ -24,6 +25,16 @@ struct SectorGrid {
 // each, largest remainder), inside a segment stretched toward both ends by `alpha` (0: uniform).
 std::vector<double> segmented_faces(const std::vector<double>& breaks, int cells, double alpha);
 
+// sin(theta_p - theta) and cos(theta - theta_p) of the tilting-pad mode shapes at the grid's face and
+// centre angles, computed once per grid: the film is evaluated at those angles thousands of times per
+// point (assembly, derivatives, quadrature), and the values are the very ones std::sin/std::cos give.
+struct ModeTrig {
+  std::vector<double> theta, sin_pt, cos_tp;  // theta sorted ascending
+  // false (and nothing set) for an angle that is not one of the grid's.
+  bool find(double t, double& s, double& c) const;
+};
+std::shared_ptr<const ModeTrig> make_mode_trig(const SectorGrid& g, double theta_p);
+
 // Dimensionless film h/h_s = q0 + q1 phi1 + q2 phi2 (tilting pad) or the taper-land profile.
 struct PadFilm {
   ThrustKind kind = ThrustKind::tilting_pad;
@@ -31,6 +42,7 @@ struct PadFilm {
   double theta_p = 0.0, r_p = 0.0;         // pivot (tilting pad)
   double depth = 0.0, theta_taper = 0.0;   // taper depth / h_s, taper end angle
   double r_lip_inner = 0.0, r_lip_outer = 1.0;  // taper only between these radii
+  std::shared_ptr<const ModeTrig> trig;         // optional: the grid's angles (same values, no sin/cos)
   // Mode shapes phi_k = dh/dq_k.
   double phi(int k, double theta, double r) const;
   double h(double theta, double r) const;

@@ -45,7 +45,9 @@ PadModel::PadModel(const ThrustBearing& bearing, const ThrustOptions& options)
       options_(options),
       grid_(grid_for(bearing, options)),
       solver_(fv_grid(grid_)),
-      dofs_(bearing.kind == ThrustKind::tilting_pad ? 3 : 1) {}
+      dofs_(bearing.kind == ThrustKind::tilting_pad ? 3 : 1) {
+  if (bearing.kind == ThrustKind::tilting_pad) trig_ = make_mode_trig(grid_, make_film(bearing, {1.0, 0.0, 0.0}).theta_p);
+}
 
 ThrustPadFilm PadModel::evaluate(double speed_rpm, const ThrustPadPosition& position, bool compute_damping,
                                  bool keep_fields) {
@@ -55,7 +57,8 @@ ThrustPadFilm PadModel::evaluate(double speed_rpm, const ThrustPadPosition& posi
   out.n_circumferential = grid_.n_theta;
   const double hs = position.film_thickness_m, ro = bearing_.outer_radius_m, mu = bearing_.viscosity_pa_s;
   const double omega = rpm_to_rad_s(speed_rpm);
-  const PadFilm film = make_film(bearing_, position);
+  PadFilm film = make_film(bearing_, position);
+  film.trig = trig_;
   out.min_film_thickness_m = min_film(grid_, film) * hs;
   if (!(out.min_film_thickness_m > 0.0)) {
     out.message = "film thickness is not positive everywhere on the pad (min " +
@@ -182,8 +185,29 @@ ThrustPadFilm PadModel::evaluate(double speed_rpm, const ThrustPadPosition& posi
   }
   c_ = std::move(c);
   film_ = film;
+  w_ = std::move(w);
+  last_p_scale_ = P;
+  last_omega_ = omega;
+  last_hs_ = hs;
   out.converged = true;
   return out;
+}
+
+void PadModel::add_damping(ThrustPadFilm& out) const {
+  if (!out.converged || w_.rows() != grid_.n_theta * grid_.n_r)
+    throw std::logic_error("thrust pad damping: no solved film state");
+  // As the compute_damping branch of evaluate(), in the same order of operations.
+  Eigen::MatrixXd Cbar = Eigen::MatrixXd::Zero(dofs_, dofs_);
+  Eigen::VectorXd rhs(w_.rows()), dp(w_.rows());
+  for (int l = 0; l < dofs_; ++l) {
+    squeeze_source(grid_, film_, l, rhs);
+    solver_.solve_linearized(rhs, dp);
+    Cbar.col(l) = -(w_.transpose() * dp);
+  }
+  const double P = last_p_scale_, omega = last_omega_, hs = last_hs_, ro = bearing_.outer_radius_m;
+  const double L[3] = {1.0, ro, ro};
+  for (int k = 0; k < dofs_; ++k)
+    for (int l = 0; l < dofs_; ++l) out.damping(k, l) = P * ro * ro * L[k] * L[l] * Cbar(k, l) / (omega * hs);
 }
 
 void PadModel::couette_arrays(const PadFilm& film, std::vector<double>& couette_face,

@@ -18,6 +18,10 @@ class PadModel {
   // pressure field and the node coordinates into the result.
   ThrustPadFilm evaluate(double speed_rpm, const ThrustPadPosition& position, bool compute_damping,
                          bool keep_fields);
+  // The damping of the last successful evaluate() into `out` (its result), on that evaluation's
+  // factorisation: bit for bit what compute_damping = true would have given. The equilibrium loops
+  // evaluate without damping and add it once, at the accepted state.
+  void add_damping(ThrustPadFilm& out) const;
   // thd (docs/thermal.md): the viscosity field of the next evaluations (frozen in their
   // perturbation solves); an empty field is the isoviscous film, bit for bit.
   void set_viscosity_field(PadViscosityField field) { field_ = std::move(field); }
@@ -44,6 +48,9 @@ class PadModel {
   PadViscosityField field_;  // thd; empty = isoviscous
   FvCoefficients c_;         // conductances of the last evaluate() (the energy equation's fluxes)
   PadFilm film_;
+  Eigen::MatrixXd w_;  // quadrature weights phi_k * cell area of film_
+  double last_p_scale_ = 0.0, last_omega_ = 0.0, last_hs_ = 0.0;  // SI scales of the last evaluate()
+  std::shared_ptr<const ModeTrig> trig_;  // tilting pad: the mode shapes' sin/cos at the grid angles
   // Full-film Couette flux of the direction-1 faces and Couette shear power of the cells (with the
   // viscosity field) of `film` (film_performance.hpp units).
   void couette_arrays(const PadFilm& film, std::vector<double>& face, std::vector<double>& cell) const;
