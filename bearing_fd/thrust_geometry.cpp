@@ -86,10 +86,18 @@ PadFilm make_film(const ThrustBearing& b, const ThrustPadPosition& position) {
   return f;
 }
 
-bool ModeTrig::find(double t, double& s, double& c) const {
-  const auto it = std::lower_bound(theta.begin(), theta.end(), t);
-  if (it == theta.end() || *it != t) return false;
-  const auto i = static_cast<std::size_t>(it - theta.begin());
+bool ModeTrig::find(double t, double& s, double& c, std::size_t& hint) const {
+  std::size_t i = hint;
+  if (!(i < theta.size() && theta[i] == t)) {
+    if (i + 1 < theta.size() && theta[i + 1] == t) i += 1;
+    else if (i + 2 < theta.size() && theta[i + 2] == t) i += 2;
+    else {
+      const auto it = std::lower_bound(theta.begin(), theta.end(), t);
+      if (it == theta.end() || *it != t) return false;
+      i = static_cast<std::size_t>(it - theta.begin());
+    }
+  }
+  hint = i;
   s = sin_pt[i];
   c = cos_tp[i];
   return true;
@@ -111,7 +119,7 @@ std::shared_ptr<const ModeTrig> make_mode_trig(const SectorGrid& g, double theta
 double PadFilm::phi(int k, double theta, double r) const {
   if (k == 0) return 1.0;
   double s = 0.0, c = 0.0;
-  if (trig && trig->find(theta, s, c)) return k == 1 ? r * s : r * c - r_p;
+  if (trig && trig->find(theta, s, c, trig_hint)) return k == 1 ? r * s : r * c - r_p;
   switch (k) {
     case 1: return r * std::sin(theta_p - theta);
     default: return r * std::cos(theta - theta_p) - r_p;
@@ -121,7 +129,7 @@ double PadFilm::phi(int k, double theta, double r) const {
 double PadFilm::h(double theta, double r) const {
   if (kind == ThrustKind::tilting_pad) {
     double s = 0.0, c = 0.0;
-    if (trig && trig->find(theta, s, c)) return q[0] + q[1] * (r * s) + q[2] * (r * c - r_p);
+    if (trig && trig->find(theta, s, c, trig_hint)) return q[0] + q[1] * (r * s) + q[2] * (r * c - r_p);
     return q[0] + q[1] * phi(1, theta, r) + q[2] * phi(2, theta, r);
   }
   if (r < r_lip_inner || r > r_lip_outer || theta >= theta_taper) return q[0];

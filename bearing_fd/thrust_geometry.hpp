@@ -30,8 +30,9 @@ std::vector<double> segmented_faces(const std::vector<double>& breaks, int cells
 // point (assembly, derivatives, quadrature), and the values are the very ones std::sin/std::cos give.
 struct ModeTrig {
   std::vector<double> theta, sin_pt, cos_tp;  // theta sorted ascending
-  // false (and nothing set) for an angle that is not one of the grid's.
-  bool find(double t, double& s, double& c) const;
+  // false (and nothing set) for an angle that is not one of the grid's. `hint`: where the last
+  // angle was found (the loops walk the grid in order: the next angle is usually one or two on).
+  bool find(double t, double& s, double& c, std::size_t& hint) const;
 };
 std::shared_ptr<const ModeTrig> make_mode_trig(const SectorGrid& g, double theta_p);
 
@@ -43,6 +44,7 @@ struct PadFilm {
   double depth = 0.0, theta_taper = 0.0;   // taper depth / h_s, taper end angle
   double r_lip_inner = 0.0, r_lip_outer = 1.0;  // taper only between these radii
   std::shared_ptr<const ModeTrig> trig;         // optional: the grid's angles (same values, no sin/cos)
+  mutable std::size_t trig_hint = 0;            // ModeTrig::find's hint (per film copy)
   // Mode shapes phi_k = dh/dq_k.
   double phi(int k, double theta, double r) const;
   double h(double theta, double r) const;
