@@ -40,7 +40,9 @@ struct ThermalSpec {
   double hot_oil_carry_over = 0.0;              // lambda in [0, 1]
   double effective_temperature_fraction = 0.5;  // kappa in [0, 1]
   double temperature_tolerance_c = 1e-6;
-  int max_iterations = 40;  // effective_temperature: film solves (tilting pads: pad equilibria); thd: Picard iterations
+  // effective_temperature: film solves (tilting pads: Newton states of the coupled equilibrium, and pad
+  // equilibria of the nested fallback); thd: Picard iterations
+  int max_iterations = 40;
   // Not a file key (tests only): multiplies the oil's rho c_p in both heat balances (the isothermal
   // limit rho c_p -> infinity, the small-rise limit of the models' comparison).
   double heat_capacity_scale = 1.0;

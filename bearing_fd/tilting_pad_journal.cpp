@@ -455,8 +455,10 @@ JournalResult solve_impl(const JournalBearing& bearing, const JournalOperatingPo
       const detail::FilmEvaluation ev = p.film->solve(q, zero);
       counts.active_set_iterations += ev.active_set_iterations;
       counts.factorizations += ev.factorizations;
+      solved_at[static_cast<std::size_t>(k)] = q;  // pad_g's record of the film's state
       if (ev.force.norm() > 1e-14 * (w_bar + 1.0)) {  // not pressure-free after all: keep the tilt found
         p.film->solve(pads.q_of(k, zs), zero);
+        solved_at[static_cast<std::size_t>(k)] = pads.q_of(k, zs);
         continue;
       }
       if (zs[pads.eta_index(k)] != zt[pads.eta_index(k)]) moved = true;
