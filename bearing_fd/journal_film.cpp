@@ -136,6 +136,7 @@ std::vector<ThdEnergyResult> JournalFilm::energy(double inlet_temperature, doubl
 
 void JournalFilm::reset_warm_start() {
   for (Land& l : lands_) l.p.resize(0);
+  predictor_valid_ = false;
   if (coarse_) coarse_->reset_warm_start();
 }
 
@@ -231,6 +232,9 @@ FilmEvaluation JournalFilm::solve(const Eigen::Vector2d& q, const Eigen::Vector2
   // beyond the pad clearance circle elsewhere).
   if (periodic_ ? !(q.norm() < 1.0) : !(min_film(q) > 0.0))
     throw std::domain_error("journal film: the film thickness must be positive on the lands");
+  if (predictor_valid_ && v.isZero() && cavitation_ == Cavitation::reynolds) predict_active_set(q);
+  predictor_valid_ = false;
+  boundary_placed_ = false;
   q_ = q;
   FilmEvaluation out;
   if (coarse_ && std::any_of(lands_.begin(), lands_.end(), [](const Land& l) { return l.p.size() == 0; })) {
@@ -327,15 +331,25 @@ void JournalFilm::place_free_boundary() {
         }
       }
     land.solver.refactorize_linearized(land.extra);
+    boundary_placed_ = true;
   }
 }
 
 // Displacement perturbation: d(M p) = d s  =>  M dp = ds - dM p0, with dG = 3 G dh / h.
 Eigen::Matrix2d JournalFilm::dforce_dq() {
   Eigen::Matrix2d d = Eigen::Matrix2d::Zero();
+  // The LCP's own linearisation (film boundary at the nodes) predicts the next active set.
+  const bool record = cavitation_ == Cavitation::reynolds && !boundary_placed_;
   for (Land& land : lands_) {
     const int n = land.grid.n1;
     const Eigen::VectorXd& p0 = cavitation_ == Cavitation::half_sommerfeld ? land.p_full : land.p;
+    if (record) {  // z: p on film nodes, w = M p - s on cavitated ones
+      apply_fv_operator(land.grid, land.coef, land.p, land.tmp);
+      const auto& cav = land.solver.cavitated();
+      land.pred_z = land.p;
+      for (Eigen::Index k = 0; k < land.p.size(); ++k)
+        if (cav[static_cast<std::size_t>(k)]) land.pred_z[k] = land.tmp[k] - land.coef.source[static_cast<std::size_t>(k)];
+    }
     for (int axis = 0; axis < 2; ++axis) {
       const std::vector<double>& trig_face = axis == 0 ? land.cos_face : land.sin_face;
       const std::vector<double>& trig_node = axis == 0 ? land.cos_node : land.sin_node;
@@ -360,9 +374,38 @@ Eigen::Matrix2d JournalFilm::dforce_dq() {
         for (int j = 0; j < n_half_; ++j) land.rhs[i + n * j] = ds - land.tmp[i + n * j];
       }
       d.col(axis) += force_of_perturbation(land);
+      if (record) {  // dz: dp on film nodes, dw = M dp - (ds - dM p0) on cavitated ones
+        apply_fv_operator(land.grid, land.coef, land.dp, land.tmp);
+        const auto& cav = land.solver.cavitated();
+        Eigen::VectorXd& dz = land.pred_dz[axis];
+        dz = land.dp;
+        for (Eigen::Index k = 0; k < dz.size(); ++k)
+          if (cav[static_cast<std::size_t>(k)]) dz[k] = land.tmp[k] - land.rhs[k];
+      }
     }
   }
+  if (record) {
+    predictor_valid_ = true;
+    predictor_q_ = q_;
+  }
   return d;
+}
+
+void JournalFilm::predict_active_set(const Eigen::Vector2d& q) {
+  const Eigen::Vector2d dq = q - predictor_q_;
+  for (Land& land : lands_) {
+    if (land.p.size() != land.grid.nodes() || land.pred_z.size() != land.p.size()) continue;
+    const auto& cav = land.solver.cavitated();
+    const bool fixed = !land.coef.fixed.empty();
+    for (Eigen::Index k = 0; k < land.p.size(); ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      if (fixed && land.coef.fixed[ks]) continue;
+      const double z = land.pred_z[k] + land.pred_dz[0][k] * dq[0] + land.pred_dz[1][k] * dq[1];
+      // Only the sign of the guess is read by the solver (p > 0: film).
+      const bool film = cav[ks] ? z < 0.0 : z > 0.0;
+      if (film != (land.p[k] > 0.0)) land.p[k] = film ? (cav[ks] ? 1.0 : land.p[k] + 1.0) : 0.0;
+    }
+  }
 }
 
 // Velocity perturbation: only the squeeze source changes.

@@ -116,6 +116,10 @@ class JournalFilm {
     Eigen::VectorXd rhs, dp, tmp;
     std::vector<double> h_face, h_node, extra;
     Eigen::VectorXd film_fraction;  // half-Sommerfeld: part of each cell where p_full > 0
+    // Active-set predictor (Reynolds cavitation; see predict_active_set): at the state of the last
+    // dforce_dq, z = p on film nodes and the slack w = M p - s on cavitated ones, and its
+    // linearised derivative along each coordinate of q.
+    Eigen::VectorXd pred_z, pred_dz[2];
     Land(const FvGrid& g, FvFactorization f) : grid(g), solver(g, f) {}
   };
   void compute_film_fraction(Land& land);
@@ -123,6 +127,16 @@ class JournalFilm {
   // d fbar from the perturbation solve with right-hand side already in land.rhs.
   Eigen::Vector2d force_of_perturbation(Land& land);
   Eigen::Vector2d force_of(const Land& land, const Eigen::VectorXd& p) const;
+  // Before a Reynolds-cavitation solve at q: replaces each land's warm start by the film set that
+  // the linearised perturbation of the last dforce_dq predicts at q (a film node stays in the film
+  // while p + dp/dq (q - q0) > 0, a cavitated node joins once w + dw/dq (q - q0) < 0). The
+  // active-set method then starts at (or next to) its answer: a Newton step costs one
+  // factorisation instead of two or three. Only the guess changes; the converged active set, and
+  // so the solution, is the same (the LCP of an M-matrix has one solution).
+  void predict_active_set(const Eigen::Vector2d& q);
+  bool predictor_valid_ = false;    // pred_* hold the linearisation at predictor_q_ of the current fields
+  bool boundary_placed_ = false;    // place_free_boundary since the last solve: dp is not the LCP's
+  Eigen::Vector2d predictor_q_ = Eigen::Vector2d::Zero();
 
   // Copies onto `land` (cold) the film/cavitated pattern of the coarse film's land of the same
   // index, node by nearest node, as the active-set guess.
