@@ -98,6 +98,11 @@ struct JournalOptions {
   // Tilting pad only: whirl frequency / running frequency of the pad-reduced 2x2 coefficients
   // (1 = synchronous, as Someya's tables); 0 = the static (zero-frequency) reduction.
   double whirl_ratio = 1.0;
+  // Film-block solver of the plain and grooved journals (reynolds_fv.hpp): UMFPACK (default) or
+  // CHOLMOD, same results to round-off, CHOLMOD about 2.5x faster per point
+  // (docs/performance/journal.md). Tilting pads keep their banded Cholesky. Serialised (table
+  // identity) only when not the default, so tables made before the option existed keep their hash.
+  FvFactorization factorization = FvFactorization::umfpack;
   // "" when valid, else "field: problem" (common/validate.hpp); solve_journal throws it as InputError.
   // Ranges: grid 0 or [8, 4000] x 0 or [2, 4000]; force_tolerance (0, 0.01]; iteration limits
   // [1, 10000] / [1, 100000]; perturbation (0, 0.1]; max_eccentricity (0, 1); whirl_ratio [0, 100].

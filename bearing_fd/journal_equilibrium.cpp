@@ -264,7 +264,7 @@ JournalResult solve_fixed_lands(const JournalBearing& bearing, const JournalOper
   const Eigen::Vector2d u(std::cos(alpha), std::sin(alpha));  // load direction (acts on the journal)
   Eigen::Vector2d target = -w_bar * u;                        // film force at equilibrium
 
-  detail::JournalFilm film(bearing, nc, na, options.max_active_set_iterations);
+  detail::JournalFilm film(bearing, nc, na, options.max_active_set_iterations, options.factorization);
   if (thd != nullptr) thd->apply(film);  // the field of the last Picard iteration (supply temperature at first)
   JournalResult res;
   res.grid_circumferential = nc;  // nodes per 360 degrees (the lands get their share)
@@ -533,7 +533,7 @@ JournalFilmState journal_film(const JournalBearing& bearing, double speed_rpm, d
     for (JournalLand& l : placed.lands) l.center_deg += max_film_deg;
     placed.land_reference = LandReference::bearing;
   }
-  detail::JournalFilm film(placed, nc, na, options.max_active_set_iterations);
+  detail::JournalFilm film(placed, nc, na, options.max_active_set_iterations, options.factorization);
   const Eigen::Vector2d v(vy_m_s / (sc.c * sc.omega), vz_m_s / (sc.c * sc.omega));
   const detail::FilmEvaluation e = film.solve(q, v);
   JournalFilmState s;

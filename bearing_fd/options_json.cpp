@@ -11,8 +11,17 @@ const char* cavitation_text(Cavitation c) {
   return "reynolds";
 }
 
+const char* factorization_text(FvFactorization f) {
+  switch (f) {
+    case FvFactorization::umfpack: return "umfpack";
+    case FvFactorization::banded_cholesky: return "banded_cholesky";
+    case FvFactorization::cholmod: return "cholmod";
+  }
+  return "umfpack";
+}
+
 Json to_json(const JournalOptions& o) {
-  return Json{{"n_circumferential", o.n_circumferential},
+  Json j{{"n_circumferential", o.n_circumferential},
               {"n_axial", o.n_axial},
               {"force_tolerance", o.force_tolerance},
               {"max_equilibrium_iterations", o.max_equilibrium_iterations},
@@ -22,6 +31,10 @@ Json to_json(const JournalOptions& o) {
               {"perturbation", o.perturbation},
               {"max_eccentricity", o.max_eccentricity},
               {"whirl_ratio", o.whirl_ratio}};
+  // Only when not the default: the identity (input hash) of every table made with UMFPACK, before
+  // the option existed or after, stays the same.
+  if (o.factorization != FvFactorization::umfpack) j["factorization"] = factorization_text(o.factorization);
+  return j;
 }
 
 Json to_json(const ThrustOptions& o) {

@@ -3,6 +3,7 @@
 #include "bearing_fd/reynolds_fv.hpp"
 #include "common/errors.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
 #if defined(__GLIBC__)
@@ -141,10 +142,22 @@ struct ReynoldsFvSolver::Impl {
   bool banded = false;
   int band = 0;
   std::vector<double> band_l;
+  // CHOLMOD (FvFactorization::cholmod): reads the lower triangle of the film block.
+  bool use_cholmod = false;
+  std::unique_ptr<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>> chol;
 
-  explicit Impl(const FvGrid& g, FvFactorization f) : grid(g), banded(f == FvFactorization::banded_cholesky && !g.periodic1) {
+  explicit Impl(const FvGrid& g, FvFactorization f)
+      : grid(g), banded(f == FvFactorization::banded_cholesky && !g.periodic1), use_cholmod(f == FvFactorization::cholmod) {
     if (grid.n1 < 1 || grid.n2 < 1) throw std::invalid_argument("FvGrid: n1 and n2 must be >= 1");
     tune_allocator_once();
+    if (use_cholmod) {
+      chol = std::make_unique<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      // One AMD ordering (CHOLMOD's default also tries METIS/NESDIS and keeps the best: several
+      // times the cost of the factorisation on a film block of a few hundred nodes).
+      chol->cholmod().nmethods = 1;
+      chol->cholmod().method[0].ordering = CHOLMOD_AMD;
+      chol->cholmod().postorder = 1;
+    }
     // The film operator is an M-matrix (diagonally dominant): LU needs no iterative refinement
     // (UMFPACK's default of 2 steps triples the cost of every back-substitution).
     lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
@@ -239,6 +252,19 @@ struct ReynoldsFvSolver::Impl {
     const double* v = matrix.valuePtr();
     double* rv = reduced.valuePtr();
     for (std::size_t e = 0; e < reduced_src.size(); ++e) rv[e] = v[reduced_src[e]];
+    if (use_cholmod) {
+      if (!analyzed) {
+        chol->analyzePattern(reduced);
+        if (chol->info() != Eigen::Success) throw ComputationError("CHOLMOD symbolic analysis failed");
+        analyzed = true;
+      }
+      chol->factorize(reduced);
+      if (chol->info() != Eigen::Success)
+        throw ComputationError("CHOLMOD factorisation failed (singular Reynolds matrix: no boundary face "
+                               "or fixed node connected to some part of the film?)");
+      factorized = true;
+      return;
+    }
     if (!analyzed) {
       lu.analyzePattern(reduced);
       if (lu.info() != Eigen::Success) throw ComputationError("UMFPACK symbolic analysis failed");
@@ -325,6 +351,8 @@ struct ReynoldsFvSolver::Impl {
     if (banded) {
       reduced_x = reduced_rhs;
       solve_banded(reduced_x);
+    } else if (use_cholmod) {
+      reduced_x = chol->solve(reduced_rhs);
     } else {
       reduced_x = lu.solve(reduced_rhs);
     }

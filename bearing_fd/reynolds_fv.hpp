@@ -61,7 +61,9 @@ struct FvOptions {
 // nodes) it costs a few tens of microseconds where UMFPACK's fixed overhead (symbolic analysis
 // on every change of the cavitated set, allocation) costs several hundred
 // (docs/performance/tilting_pad_journal.md). A periodic grid always uses UMFPACK.
-enum class FvFactorization { umfpack, banded_cholesky };
+// CHOLMOD (SuiteSparse's sparse Cholesky, simplicial LDL^T with AMD) exploits the symmetry that
+// UMFPACK's LU ignores: an option for any grid, periodic included (docs/performance/journal.md).
+enum class FvFactorization { umfpack, banded_cholesky, cholmod };
 
 struct FvSolveInfo {
   bool converged = false;

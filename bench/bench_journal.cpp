@@ -2,13 +2,15 @@
 // plain and the two-axial-groove (Lund & Thomsen) bearing at eps ~ 0.5; single thread.
 // Plain timed loop: each repeat times `inner` points, the median over repeats is reported
 // (the machine is shared: compare medians and ratios, not single runs).
-//   bench_journal [repeats=15] [inner=10]
+//   bench_journal [repeats=15] [inner=10] [umfpack|cholmod] [NCxNA]
+// (film-block solver, JournalOptions::factorization; grid, default 72x32)
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "bearing_fd/journal.hpp"
@@ -37,8 +39,13 @@ JournalBearing make(bool grooved) {
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 15;
   const int inner = argc > 2 ? std::atoi(argv[2]) : 10;
-  std::printf("grid %dx%d (default), %d repeats x %d points, median ms per complete point\n",
-              kDefaultGridCircumferential, kDefaultGridAxial, repeats, inner);
+  JournalOptions options;
+  if (argc > 3 && std::string(argv[3]) == "cholmod") options.factorization = FvFactorization::cholmod;
+  if (argc > 4 && std::sscanf(argv[4], "%dx%d", &options.n_circumferential, &options.n_axial) != 2) return 2;
+  std::printf("grid %dx%d, %s, %d repeats x %d points, median ms per complete point\n",
+              options.n_circumferential > 0 ? options.n_circumferential : kDefaultGridCircumferential,
+              options.n_axial > 0 ? options.n_axial : kDefaultGridAxial,
+              options.factorization == FvFactorization::cholmod ? "CHOLMOD" : "UMFPACK", repeats, inner);
   for (bool grooved : {false, true}) {
     const JournalBearing b = make(grooved);
     // S = 0.58 -> eps ~ 0.48 for both bearings (Lund & Thomsen row 7)
@@ -46,13 +53,13 @@ int main(int argc, char** argv) {
     const double load = b.viscosity_pa_s * 50.0 * b.length_m * b.diameter_m / 0.58 * r_over_c * r_over_c;
     const JournalOperatingPoint p{3000.0, load, 0.0};
     for (bool warm : {false, true}) {
-      JournalResult last = solve_journal(b, p);
+      JournalResult last = solve_journal(b, p, options);
       const JournalWarmStart ws{last.eccentricity_ratio * 1.02, last.attitude_angle_rad + 0.02};  // a neighbouring point
       std::vector<double> ms, cpu;
       for (int r = 0; r < repeats; ++r) {
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = thread_cpu_ms();
-        for (int k = 0; k < inner; ++k) last = solve_journal(b, p, {}, warm ? &ws : nullptr);
+        for (int k = 0; k < inner; ++k) last = solve_journal(b, p, options, warm ? &ws : nullptr);
         const double c1 = thread_cpu_ms();
         const auto t1 = std::chrono::steady_clock::now();
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count() / inner);

@@ -17,7 +17,12 @@ TEST_CASE("solver options: every field is serialised (fails when a field is adde
   // aggregate_field_count counts the members of the struct itself; to_json must have one key per field.
   // A new field in JournalOptions/ThrustOptions makes the count differ until to_json (and the
   // perturbation list below) are extended.
-  CHECK(detail::aggregate_field_count<JournalOptions>() == to_json(JournalOptions{}).size());
+  // JournalOptions::factorization is written only when it is not the default (tables made before it
+  // existed keep their hash), so the default JSON has one key less and the non-default one all.
+  CHECK(detail::aggregate_field_count<JournalOptions>() == to_json(JournalOptions{}).size() + 1);
+  JournalOptions all;
+  all.factorization = FvFactorization::cholmod;
+  CHECK(detail::aggregate_field_count<JournalOptions>() == to_json(all).size());
   CHECK(detail::aggregate_field_count<ThrustOptions>() == to_json(ThrustOptions{}).size());
   // The counting itself is right on known aggregates.
   struct Three {
@@ -40,6 +45,7 @@ TEST_CASE("solver options: changing any one field changes the JSON, and only its
       {"perturbation", [](JournalOptions& o) { o.perturbation *= 2; }},
       {"max_eccentricity", [](JournalOptions& o) { o.max_eccentricity = 0.9; }},
       {"whirl_ratio", [](JournalOptions& o) { o.whirl_ratio = 0.5; }},
+      {"factorization", [](JournalOptions& o) { o.factorization = FvFactorization::cholmod; }},
   };
   CHECK(journal.size() == detail::aggregate_field_count<JournalOptions>());
   const Json j0 = to_json(JournalOptions{});
@@ -49,11 +55,16 @@ TEST_CASE("solver options: changing any one field changes the JSON, and only its
     JournalOptions o;
     change(o);
     const Json j = to_json(o);
-    CHECK_MESSAGE(j.at(key) != j0.at(key), key);
+    REQUIRE_MESSAGE(j.contains(key), key);
+    CHECK_MESSAGE((!j0.contains(key) || j.at(key) != j0.at(key)), key);
     Json same = j;
-    same[key] = j0.at(key);
+    if (j0.contains(key))
+      same[key] = j0.at(key);
+    else
+      same.erase(key);  // written only when not the default
     CHECK_MESSAGE(same == j0, key);
   }
+  CHECK(!j0.contains("factorization"));  // the default (UMFPACK) leaves every table's hash as it was
   const std::vector<std::pair<std::string, std::function<void(ThrustOptions&)>>> thrust{
       {"n_radial", [](ThrustOptions& o) { o.n_radial = 11; }},
       {"n_circumferential", [](ThrustOptions& o) { o.n_circumferential = 17; }},

@@ -345,4 +345,61 @@ TEST_CASE("reynolds_fv: the banded Cholesky gives UMFPACK's solution, active set
   band.solve(c, FvOptions{}, p_band);
   CHECK((p_band - p_lu).cwiseAbs().maxCoeff() == 0.0);
 }
+
+TEST_CASE("reynolds_fv: CHOLMOD gives UMFPACK's solution, active set and linearisation, periodic grid included") {
+  // The same pad-like problem as above, on the open and on the periodic grid (the journal's ring,
+  // which the banded solver cannot take): two direct solvers of one SPD system agree to round-off.
+  const int n1 = 24, n2 = 9;
+  FvCoefficients c;
+  c.g1.resize(static_cast<std::size_t>((n1 + 1) * n2));
+  c.g2.resize(static_cast<std::size_t>(n1 * (n2 + 1)));
+  for (std::size_t k = 0; k < c.g1.size(); ++k) c.g1[k] = 1.0 + 0.8 * std::sin(0.9 * static_cast<double>(k));
+  for (std::size_t k = 0; k < c.g2.size(); ++k) c.g2[k] = 0.6 + 0.5 * std::cos(0.41 * static_cast<double>(k));
+  c.source.resize(static_cast<std::size_t>(n1 * n2));
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i) c.source[static_cast<std::size_t>(i + n1 * j)] = std::cos(2.0 * kPi * (i + 0.5) / n1) + 0.05 * j;
+  for (bool periodic : {false, true})
+    for (bool with_fixed : {false, true})
+      for (Cavitation mode : {Cavitation::none, Cavitation::reynolds}) {
+        CAPTURE(periodic);
+        CAPTURE(with_fixed);
+        FvCoefficients cc = c;
+        if (with_fixed) {
+          cc.fixed.assign(cc.source.size(), 0);
+          cc.fixed[37] = cc.fixed[90] = 1;
+        }
+        const FvGrid grid{n1, n2, periodic};
+        FvOptions o;
+        o.cavitation = mode;
+        ReynoldsFvSolver lu(grid), chol(grid, FvFactorization::cholmod);
+        Eigen::VectorXd p_lu, p_chol;
+        const FvSolveInfo i_lu = lu.solve(cc, o, p_lu), i_chol = chol.solve(cc, o, p_chol);
+        REQUIRE(i_lu.converged);
+        REQUIRE(i_chol.converged);
+        CHECK(chol.cavitated() == lu.cavitated());
+        if (mode == Cavitation::reynolds) CHECK(i_lu.cavitated_nodes > 20);  // the free boundary is exercised
+        const double scale = p_lu.cwiseAbs().maxCoeff();
+        CHECK((p_chol - p_lu).cwiseAbs().maxCoeff() < 1e-12 * scale);
+        Eigen::VectorXd rhs(n1 * n2), d_lu, d_chol;
+        for (int k = 0; k < n1 * n2; ++k) rhs[k] = std::sin(0.3 * k);
+        lu.solve_linearized(rhs, d_lu);
+        chol.solve_linearized(rhs, d_chol);
+        CHECK((d_chol - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
+        std::vector<double> extra(static_cast<std::size_t>(n1 * n2));
+        for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = k % 7 == 0 ? 2.5 : 0.0;
+        lu.refactorize_linearized(extra);
+        chol.refactorize_linearized(extra);
+        lu.solve_linearized(rhs, d_lu);
+        chol.solve_linearized(rhs, d_chol);
+        CHECK((d_chol - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
+        // The residual of CHOLMOD's own solution (independent of UMFPACK): M p = s on the film.
+        Eigen::VectorXd mp;
+        apply_fv_operator(grid, cc, p_chol, mp);
+        for (int k = 0; k < n1 * n2; ++k) {
+          const auto ks = static_cast<std::size_t>(k);
+          if (chol.cavitated()[ks] || (!cc.fixed.empty() && cc.fixed[ks])) continue;
+          CHECK(std::abs(mp[k] - cc.source[ks]) < 1e-12 * (1.0 + std::abs(cc.source[ks])) * 10.0);
+        }
+      }
+}
 }}  // namespace BULLGEAR_UNITY_ID

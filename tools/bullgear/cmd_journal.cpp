@@ -136,6 +136,9 @@ int run(const std::vector<std::string>& args) {
                  std::to_string(bearing_fd::kDefaultGridAxial) + ")")
       .value("whirl-ratio", "R", "", "1",
              "tilting pad only: whirl / running frequency of the pad-reduced coefficients (0 = static reduction)")
+      .value("factorization", "umfpack|cholmod", "", "umfpack",
+             "film-block solver of a fixed-geometry journal: UMFPACK LU, or CHOLMOD Cholesky (same results to "
+             "round-off, about 2.5x faster; docs/performance/journal.md)")
       .value("format", "json|table", "", "json", "output format")
       .value("out", "FILE", "", "", "write the result to FILE (atomically) instead of stdout");
   if (!opt.parse(args)) return kExitOk;
@@ -153,6 +156,11 @@ int run(const std::vector<std::string>& args) {
   bearing_fd::JournalOptions o;
   if (opt.given("grid")) parse_grid(opt.str("grid"), o.n_circumferential, o.n_axial);
   o.whirl_ratio = opt.number("whirl-ratio", Range::any());  // range: JournalOptions::validate
+  const std::string factorization = opt.str("factorization");
+  if (factorization == "cholmod")
+    o.factorization = bearing_fd::FvFactorization::cholmod;
+  else if (factorization != "umfpack")
+    throw InputError("--factorization", "\"" + factorization + "\" is not one of \"umfpack\", \"cholmod\"");
   throw_if_invalid_option(o.validate(), {{"n_circumferential", "--grid"}, {"n_axial", "--grid"},
                                          {"whirl_ratio", "--whirl-ratio"}});
   if (opt.given("whirl-ratio") && !bearing.tilting_pad)
