@@ -4,6 +4,7 @@
 #include "common/errors.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <amd.h>
 #include <Eigen/UmfPackSupport>
 
 #if defined(__GLIBC__)
@@ -145,6 +146,10 @@ struct ReynoldsFvSolver::Impl {
   // CHOLMOD (FvFactorization::cholmod): reads the lower triangle of the film block.
   bool use_cholmod = false;
   std::unique_ptr<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>> chol;
+  // CHOLMOD: the film block's unknowns are numbered in the order of one AMD ordering of the whole
+  // grid (computed once), and CHOLMOD keeps that order: an AMD run on every change of the active
+  // set was 25 % of a journal point's time, the factorisation itself a few per cent.
+  std::vector<int> elimination_order;  // node eliminated k-th
 
   explicit Impl(const FvGrid& g, FvFactorization f)
       : grid(g), banded(f == FvFactorization::banded_cholesky && !g.periodic1), use_cholmod(f == FvFactorization::cholmod) {
@@ -155,7 +160,7 @@ struct ReynoldsFvSolver::Impl {
       // One AMD ordering (CHOLMOD's default also tries METIS/NESDIS and keeps the best: several
       // times the cost of the factorisation on a film block of a few hundred nodes).
       chol->cholmod().nmethods = 1;
-      chol->cholmod().method[0].ordering = CHOLMOD_AMD;
+      chol->cholmod().method[0].ordering = CHOLMOD_NATURAL;
       chol->cholmod().postorder = 1;
     }
     // The film operator is an M-matrix (diagonally dominant): LU needs no iterative refinement
@@ -182,6 +187,12 @@ struct ReynoldsFvSolver::Impl {
       }
     cavitated.assign(n, 0);
     frozen.assign(n, 0);
+    if (use_cholmod) {
+      elimination_order.resize(n);
+      const int status = amd_order(grid.nodes(), matrix.outerIndexPtr(), matrix.innerIndexPtr(), elimination_order.data(),
+                                   nullptr, nullptr);
+      if (status != AMD_OK) throw ComputationError("AMD ordering of the Reynolds grid failed");
+    }
   }
 
   // Writes the operator into the fixed pattern: film rows get the flux balance; frozen rows stay zero
@@ -208,11 +219,13 @@ struct ReynoldsFvSolver::Impl {
     const auto n = frozen.size();
     film_of.assign(n, -1);
     film_nodes.clear();
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < n; ++e) {
+      const std::size_t k = use_cholmod ? static_cast<std::size_t>(elimination_order[e]) : e;
       if (!frozen[k]) {
         film_of[k] = static_cast<int>(film_nodes.size());
         film_nodes.push_back(static_cast<int>(k));
       }
+    }
     const int nf = static_cast<int>(film_nodes.size());
     const int* outer = matrix.outerIndexPtr();
     const int* inner = matrix.innerIndexPtr();
@@ -221,12 +234,19 @@ struct ReynoldsFvSolver::Impl {
     reduced_src.clear();
     for (int c = 0; c < nf; ++c) {
       const int col = film_nodes[static_cast<std::size_t>(c)];
+      const std::size_t first = r_inner.size();
       for (int e = outer[col]; e < outer[col + 1]; ++e) {
         const int r = film_of[static_cast<std::size_t>(inner[e])];
         if (r < 0) continue;
         r_inner.push_back(r);
         reduced_src.push_back(e);
       }
+      // Renumbered (CHOLMOD): sort the column's (at most five) rows, keeping their sources.
+      for (std::size_t a = first + 1; a < r_inner.size(); ++a)
+        for (std::size_t b = a; b > first && r_inner[b - 1] > r_inner[b]; --b) {
+          std::swap(r_inner[b - 1], r_inner[b]);
+          std::swap(reduced_src[b - 1], reduced_src[b]);
+        }
       r_outer[static_cast<std::size_t>(c) + 1] = static_cast<int>(r_inner.size());
     }
     reduced.resize(nf, nf);
