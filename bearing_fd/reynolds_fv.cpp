@@ -187,12 +187,27 @@ struct ReynoldsFvSolver::Impl {
       }
     cavitated.assign(n, 0);
     frozen.assign(n, 0);
-    if (use_cholmod) {
-      elimination_order.resize(n);
-      const int status = amd_order(grid.nodes(), matrix.outerIndexPtr(), matrix.innerIndexPtr(), elimination_order.data(),
-                                   nullptr, nullptr);
-      if (status != AMD_OK) throw ComputationError("AMD ordering of the Reynolds grid failed");
-    }
+    if (use_cholmod) elimination_order = grid_elimination_order();
+  }
+
+  // The AMD ordering depends on the grid only (n1, n2, periodic1); every journal point builds new
+  // solvers, so the orderings of the last few grids are kept per thread (the ordering computed is
+  // the same whichever thread computes it: results do not depend on the thread count).
+  std::vector<int> grid_elimination_order() const {
+    struct Entry {
+      int n1, n2;
+      bool periodic;
+      std::vector<int> order;
+    };
+    thread_local std::vector<Entry> cache;
+    for (const Entry& e : cache)
+      if (e.n1 == grid.n1 && e.n2 == grid.n2 && e.periodic == grid.periodic1) return e.order;
+    std::vector<int> order(static_cast<std::size_t>(grid.nodes()));
+    const int status = amd_order(grid.nodes(), matrix.outerIndexPtr(), matrix.innerIndexPtr(), order.data(), nullptr, nullptr);
+    if (status != AMD_OK) throw ComputationError("AMD ordering of the Reynolds grid failed");
+    if (cache.size() >= 8) cache.erase(cache.begin());
+    cache.push_back(Entry{grid.n1, grid.n2, grid.periodic1, order});
+    return order;
   }
 
   // Writes the operator into the fixed pattern: film rows get the flux balance; frozen rows stay zero
