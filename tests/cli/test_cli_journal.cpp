@@ -114,6 +114,16 @@ TEST_CASE("cli journal: table format, grid option and --out") {
   const Json j = bullgear::read_json_file(out.string());
   CHECK(j.at("grid").at("circumferential").get<int>() == 72);
   CHECK(j.at("grid").at("axial").get<int>() == 32);
+  // --factorization cholmod: the same point to round-off (docs/performance/journal.md, step 6).
+  const Run c = run_bullgear("journal --bearing " + lund_file() + " --speed-rpm 3000 --load-n 8000 --factorization cholmod");
+  REQUIRE_MESSAGE(c.code == 0, c.err);
+  const Json jc = Json::parse(c.out);
+  CHECK(std::abs(jc.at("eccentricity_ratio").get<double>() - j.at("eccentricity_ratio").get<double>()) < 1e-9);
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const double k = j.at("stiffness_n_per_m")[a][b].get<double>(), kc = jc.at("stiffness_n_per_m")[a][b].get<double>();
+      CHECK(std::abs(kc - k) < 1e-8 * std::abs(k) + 1e-3);
+    }
 }
 
 TEST_CASE("cli journal: bad input -> exit 2, the field and range named, nothing written") {
@@ -136,6 +146,8 @@ TEST_CASE("cli journal: bad input -> exit 2, the field and range named, nothing 
       {"journal --bearing " + lund_file() + " --speed-rpm 3000 --load-n nan", "--load-n"},
       {"journal --bearing " + lund_file() + " --speed-rpm 3000 --load-n 1000 --grid 4x2", "--grid: circumferential count 4"},
       {"journal --bearing " + lund_file() + " --speed-rpm 3000 --load-n 1e9", "load exceeds capacity"},
+      {"journal --bearing " + lund_file() + " --speed-rpm 3000 --load-n 1000 --factorization lu",
+       "--factorization: \"lu\" is not one of \"umfpack\", \"cholmod\""},
   };
   for (const Case& c : cases) {
     CAPTURE(c.args);
