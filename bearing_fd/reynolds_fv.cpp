@@ -3,6 +3,8 @@
 #include "bearing_fd/reynolds_fv.hpp"
 #include "common/errors.hpp"
 
+#include <Eigen/CholmodSupport>
+#include <amd.h>
 #include <Eigen/UmfPackSupport>
 
 #if defined(__GLIBC__)
@@ -141,10 +143,26 @@ struct ReynoldsFvSolver::Impl {
   bool banded = false;
   int band = 0;
   std::vector<double> band_l;
+  // CHOLMOD (FvFactorization::cholmod): reads the lower triangle of the film block.
+  bool use_cholmod = false;
+  std::unique_ptr<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>> chol;
+  // CHOLMOD: the film block's unknowns are numbered in the order of one AMD ordering of the whole
+  // grid (computed once), and CHOLMOD keeps that order: an AMD run on every change of the active
+  // set was 25 % of a journal point's time, the factorisation itself a few per cent.
+  std::vector<int> elimination_order;  // node eliminated k-th
 
-  explicit Impl(const FvGrid& g, FvFactorization f) : grid(g), banded(f == FvFactorization::banded_cholesky && !g.periodic1) {
+  explicit Impl(const FvGrid& g, FvFactorization f)
+      : grid(g), banded(f == FvFactorization::banded_cholesky && !g.periodic1), use_cholmod(f == FvFactorization::cholmod) {
     if (grid.n1 < 1 || grid.n2 < 1) throw std::invalid_argument("FvGrid: n1 and n2 must be >= 1");
     tune_allocator_once();
+    if (use_cholmod) {
+      chol = std::make_unique<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      // One AMD ordering (CHOLMOD's default also tries METIS/NESDIS and keeps the best: several
+      // times the cost of the factorisation on a film block of a few hundred nodes).
+      chol->cholmod().nmethods = 1;
+      chol->cholmod().method[0].ordering = CHOLMOD_NATURAL;
+      chol->cholmod().postorder = 1;
+    }
     // The film operator is an M-matrix (diagonally dominant): LU needs no iterative refinement
     // (UMFPACK's default of 2 steps triples the cost of every back-substitution).
     lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
@@ -169,6 +187,27 @@ struct ReynoldsFvSolver::Impl {
       }
     cavitated.assign(n, 0);
     frozen.assign(n, 0);
+    if (use_cholmod) elimination_order = grid_elimination_order();
+  }
+
+  // The AMD ordering depends on the grid only (n1, n2, periodic1); every journal point builds new
+  // solvers, so the orderings of the last few grids are kept per thread (the ordering computed is
+  // the same whichever thread computes it: results do not depend on the thread count).
+  std::vector<int> grid_elimination_order() const {
+    struct Entry {
+      int n1, n2;
+      bool periodic;
+      std::vector<int> order;
+    };
+    thread_local std::vector<Entry> cache;
+    for (const Entry& e : cache)
+      if (e.n1 == grid.n1 && e.n2 == grid.n2 && e.periodic == grid.periodic1) return e.order;
+    std::vector<int> order(static_cast<std::size_t>(grid.nodes()));
+    const int status = amd_order(grid.nodes(), matrix.outerIndexPtr(), matrix.innerIndexPtr(), order.data(), nullptr, nullptr);
+    if (status != AMD_OK) throw ComputationError("AMD ordering of the Reynolds grid failed");
+    if (cache.size() >= 8) cache.erase(cache.begin());
+    cache.push_back(Entry{grid.n1, grid.n2, grid.periodic1, order});
+    return order;
   }
 
   // Writes the operator into the fixed pattern: film rows get the flux balance; frozen rows stay zero
@@ -195,11 +234,13 @@ struct ReynoldsFvSolver::Impl {
     const auto n = frozen.size();
     film_of.assign(n, -1);
     film_nodes.clear();
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = 0; e < n; ++e) {
+      const std::size_t k = use_cholmod ? static_cast<std::size_t>(elimination_order[e]) : e;
       if (!frozen[k]) {
         film_of[k] = static_cast<int>(film_nodes.size());
         film_nodes.push_back(static_cast<int>(k));
       }
+    }
     const int nf = static_cast<int>(film_nodes.size());
     const int* outer = matrix.outerIndexPtr();
     const int* inner = matrix.innerIndexPtr();
@@ -208,12 +249,19 @@ struct ReynoldsFvSolver::Impl {
     reduced_src.clear();
     for (int c = 0; c < nf; ++c) {
       const int col = film_nodes[static_cast<std::size_t>(c)];
+      const std::size_t first = r_inner.size();
       for (int e = outer[col]; e < outer[col + 1]; ++e) {
         const int r = film_of[static_cast<std::size_t>(inner[e])];
         if (r < 0) continue;
         r_inner.push_back(r);
         reduced_src.push_back(e);
       }
+      // Renumbered (CHOLMOD): sort the column's (at most five) rows, keeping their sources.
+      for (std::size_t a = first + 1; a < r_inner.size(); ++a)
+        for (std::size_t b = a; b > first && r_inner[b - 1] > r_inner[b]; --b) {
+          std::swap(r_inner[b - 1], r_inner[b]);
+          std::swap(reduced_src[b - 1], reduced_src[b]);
+        }
       r_outer[static_cast<std::size_t>(c) + 1] = static_cast<int>(r_inner.size());
     }
     reduced.resize(nf, nf);
@@ -239,6 +287,19 @@ struct ReynoldsFvSolver::Impl {
     const double* v = matrix.valuePtr();
     double* rv = reduced.valuePtr();
     for (std::size_t e = 0; e < reduced_src.size(); ++e) rv[e] = v[reduced_src[e]];
+    if (use_cholmod) {
+      if (!analyzed) {
+        chol->analyzePattern(reduced);
+        if (chol->info() != Eigen::Success) throw ComputationError("CHOLMOD symbolic analysis failed");
+        analyzed = true;
+      }
+      chol->factorize(reduced);
+      if (chol->info() != Eigen::Success)
+        throw ComputationError("CHOLMOD factorisation failed (singular Reynolds matrix: no boundary face "
+                               "or fixed node connected to some part of the film?)");
+      factorized = true;
+      return;
+    }
     if (!analyzed) {
       lu.analyzePattern(reduced);
       if (lu.info() != Eigen::Success) throw ComputationError("UMFPACK symbolic analysis failed");
@@ -325,6 +386,8 @@ struct ReynoldsFvSolver::Impl {
     if (banded) {
       reduced_x = reduced_rhs;
       solve_banded(reduced_x);
+    } else if (use_cholmod) {
+      reduced_x = chol->solve(reduced_rhs);
     } else {
       reduced_x = lu.solve(reduced_rhs);
     }
