@@ -177,6 +177,15 @@ struct JournalResult {
   int max_temperature_land = 0;
   double heat_carried_w = 0.0;
   int thd_picard_iterations = 0;
+  // thd across the film only (thermal.across_film_points > 0; docs/thermal.md): max_temperature_c is
+  // then the hottest point anywhere in the film; the bush's (tilting pad: the pads') surface, the
+  // stationary adiabatic wall, and the journal (one temperature, no net heat into it) apart.
+  int across_film_points = 0;
+  double max_bush_temperature_c = 0.0;
+  double max_bush_temperature_theta_deg = 0.0;
+  double max_bush_temperature_axial_m = 0.0;
+  int max_bush_temperature_land = 0;
+  double journal_temperature_c = 0.0;
 };
 
 // Equilibrium + coefficients at one operating point. Never throws for a physical failure (returns

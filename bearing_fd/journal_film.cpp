@@ -83,6 +83,140 @@ double JournalFilm::face_viscosity(std::size_t k, int a, int b) const {
   return 0.5 * (mu[a] + mu[b]);
 }
 
+void JournalFilm::set_film_profile(std::vector<Eigen::MatrixXd> band_ratio, std::vector<Eigen::VectorXd> pressurised) {
+  if (band_ratio.size() != lands_.size() || !(pressurised.empty() || pressurised.size() == lands_.size()))
+    throw std::invalid_argument("journal film: one film profile per land");
+  for (std::size_t k = 0; k < lands_.size(); ++k)
+    if (band_ratio[k].rows() != lands_[k].grid.nodes() || band_ratio[k].cols() < 1 ||
+        (!pressurised.empty() && pressurised[k].size() != band_ratio[k].rows()))
+      throw std::invalid_argument("journal film: film profile size does not match the land's grid");
+  profile_.clear();
+  for (std::size_t k = 0; k < lands_.size(); ++k)
+    profile_.push_back(make_profile(k, band_ratio[k], pressurised.empty() ? nullptr : &pressurised[k]));
+}
+
+JournalFilm::Profile JournalFilm::make_profile(std::size_t k, const Eigen::MatrixXd& mu, const Eigen::VectorXd* pressurised) const {
+  {
+    const Land& l = lands_[k];
+    const int n = l.grid.n1, nb = static_cast<int>(mu.cols());
+    Profile out;
+    Profile& pr = out;
+    pr.bands = nb;
+    pr.node_mu = mu;
+    // Band-wise face viscosity: as face_viscosity (the pressurised node's across a film boundary).
+    std::vector<double> band(static_cast<std::size_t>(nb));
+    const auto face_band = [&](int a, int b) {
+      double wa = 0.5, wb = 0.5;
+      if (a == b) {
+        wa = 1.0;
+        wb = 0.0;
+      } else if (pressurised != nullptr) {
+        const double pa = (*pressurised)[a], pb = (*pressurised)[b];
+        if (pa + pb > 0.0) {
+          wa = pa / (pa + pb);
+          wb = pb / (pa + pb);
+        }
+      }
+      for (int m = 0; m < nb; ++m) band[static_cast<std::size_t>(m)] = wa * mu(a, m) + wb * mu(b, m);
+    };
+    std::vector<double> sc(static_cast<std::size_t>(nb)), sp(sc);
+    const auto faces1 = static_cast<Eigen::Index>((n + 1) * n_half_), faces2 = static_cast<Eigen::Index>(n * (n_half_ + 1));
+    pr.cond1.assign(static_cast<std::size_t>(faces1), 0.0);
+    pr.couette1 = pr.cond1;
+    pr.cond2.assign(static_cast<std::size_t>(faces2), 0.0);
+    pr.couette_share1.resize(faces1, nb);
+    pr.pressure_share1.resize(faces1, nb);
+    pr.pressure_share2.resize(faces2, nb);
+    for (int j = 0; j < n_half_; ++j)
+      for (int f = 0; f <= n; ++f) {
+        const int w = f > 0 ? f - 1 : (periodic_ ? n - 1 : 0), e = f < n ? f : n - 1;
+        face_band(w + n * j, e + n * j);
+        const FilmProfile fpr = film_profile(band.data(), nb);
+        const auto u = static_cast<std::size_t>(f + (n + 1) * j);
+        pr.cond1[u] = fpr.conductance_factor();
+        pr.couette1[u] = fpr.couette_factor();
+        band_flux_shares(band.data(), nb, sc.data(), sp.data());
+        for (int m = 0; m < nb; ++m) {
+          pr.couette_share1(static_cast<Eigen::Index>(u), m) = sc[static_cast<std::size_t>(m)];
+          pr.pressure_share1(static_cast<Eigen::Index>(u), m) = sp[static_cast<std::size_t>(m)];
+        }
+      }
+    for (int f = 0; f <= n_half_; ++f)
+      for (int i = 0; i < n; ++i) {
+        const int s = i + n * std::max(f - 1, 0), north = f < n_half_ ? i + n * f : s;
+        face_band(s, north);
+        const auto u = static_cast<std::size_t>(i + n * f);
+        pr.cond2[u] = film_profile(band.data(), nb).conductance_factor();
+        band_flux_shares(band.data(), nb, sc.data(), sp.data());
+        for (int m = 0; m < nb; ++m) pr.pressure_share2(static_cast<Eigen::Index>(u), m) = sp[static_cast<std::size_t>(m)];
+      }
+    pr.shear.assign(static_cast<std::size_t>(l.grid.nodes()), 0.0);
+    for (int node = 0; node < l.grid.nodes(); ++node) {
+      for (int m = 0; m < nb; ++m) band[static_cast<std::size_t>(m)] = mu(node, m);
+      pr.shear[static_cast<std::size_t>(node)] = film_profile(band.data(), nb).shear_factor();
+    }
+    return out;
+  }
+}
+
+std::vector<AcrossFilmEnergyResult> JournalFilm::energy_across_film(double inlet_temperature, double temperature_scale,
+                                                                    double conduction, double journal_temperature,
+                                                                    int bands) const {
+  if (profile_.empty() && bands < 1) throw std::logic_error("journal film: energy_across_film without bands");
+  std::vector<AcrossFilmEnergyResult> out;
+  std::vector<double> couette_face, couette_cell, kappa, share;
+  for (std::size_t k = 0; k < lands_.size(); ++k) {
+    const Land& l = lands_[k];
+    // Without a profile (an isoviscous film, e.g. the first Picard iterate): uniform bands.
+    const Profile uniform = profile_.empty() ? make_profile(k, Eigen::MatrixXd::Ones(l.grid.nodes(), bands), nullptr) : Profile{};
+    const Profile& pr = profile_.empty() ? uniform : profile_[k];
+    const int n = l.grid.n1, nb = pr.bands;
+    const FilmPerformance fp = land_performance(k, couette_face, couette_cell);
+    // Per node: the band conductance and the dissipation shares of the local shear profile.
+    kappa.assign(static_cast<std::size_t>(l.grid.nodes()), 0.0);
+    Eigen::MatrixXd diss(l.grid.nodes(), nb);
+    share.assign(static_cast<std::size_t>(nb), 0.0);
+    const auto pat = [&](int i, int j) {  // pressure of a node, 0 beyond a land edge / the bearing end
+      if (j >= n_half_) return 0.0;
+      if (periodic_) return l.p[((i % n) + n) % n + n * j];
+      return (i < 0 || i >= n) ? 0.0 : l.p[i + n * j];
+    };
+    for (int j = 0; j < n_half_; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int node = i + n * j;
+        const double h = l.h_node[static_cast<std::size_t>(i)];
+        kappa[static_cast<std::size_t>(node)] = conduction * l.dtheta * dzeta_ * nb / h;
+        const double dxw = (!periodic_ && i == 0) ? 0.5 : 1.0, dxe = (!periodic_ && i == n - 1) ? 0.5 : 1.0;
+        const double dpdt = (pat(i + 1, j) - pat(i - 1, j)) / ((dxw + dxe) * l.dtheta);
+        const double ps = j > 0 ? pat(i, j - 1) : pat(i, j);  // mid-plane mirror
+        const double dpdz = (pat(i, j + 1) - ps) / ((j + 1 < n_half_ ? 2.0 : 1.5) * dzeta_);
+        const double i0 = 1.0 / pr.shear[static_cast<std::size_t>(node)];
+        band_dissipation_shares(pr.node_mu.row(node).eval().data(), nb, h * dpdt, 1.0 / (h * i0), h * dpdz, share.data());
+        for (int m = 0; m < nb; ++m) diss(node, m) = share[static_cast<std::size_t>(m)];
+      }
+    AcrossFilmEnergyInput in;
+    in.grid = &l.grid;
+    in.coefficients = &l.coef;
+    in.pressure = &l.p;
+    in.couette_face = &couette_face;
+    in.couette_cell_power = &couette_cell;
+    in.performance = &fp;
+    in.full_film_shear = full_film_shear_;
+    in.pressure_dissipation_factor = 1.0 / 12.0;
+    in.bands = nb;
+    in.face1_couette_share = &pr.couette_share1;
+    in.face1_pressure_share = &pr.pressure_share1;
+    in.face2_pressure_share = &pr.pressure_share2;
+    in.dissipation_share = &diss;
+    in.band_conductance = &kappa;
+    in.inlet_temperature = inlet_temperature;
+    in.temperature_scale = temperature_scale;
+    in.journal_temperature = journal_temperature;
+    out.push_back(solve_thd_across_film(in));
+  }
+  return out;
+}
+
 void JournalFilm::couette_arrays(const Land& l, std::size_t k, std::vector<double>& couette_face,
                                  std::vector<double>& couette_cell) const {
   const int n = l.grid.n1;
@@ -93,6 +227,12 @@ void JournalFilm::couette_arrays(const Land& l, std::size_t k, std::vector<doubl
       couette_face[static_cast<std::size_t>(f + (n + 1) * j)] = 6.0 * dzeta_ * l.h_face[static_cast<std::size_t>(f)];
     for (int i = 0; i < n; ++i)
       couette_cell[static_cast<std::size_t>(i + n * j)] = l.dtheta * dzeta_ / l.h_node[static_cast<std::size_t>(i)];
+  }
+  if (!profile_.empty()) {  // thd across the film: Couette flux x 2 I1/I0, shear x 1/I0
+    const Profile& pr = profile_[k];
+    for (std::size_t u = 0; u < couette_face.size(); ++u) couette_face[u] *= pr.couette1[u];
+    for (std::size_t u = 0; u < couette_cell.size(); ++u) couette_cell[u] *= pr.shear[u];
+    return;
   }
   if (!viscosity_.empty())
     for (int k2 = 0; k2 < n * n_half_; ++k2) couette_cell[static_cast<std::size_t>(k2)] *= viscosity_[k][k2];
@@ -188,6 +328,21 @@ void JournalFilm::assemble(Land& land, const Eigen::Vector2d& q, const Eigen::Ve
         g = h * h * h * dt / dz;
       c.g2[static_cast<std::size_t>(i + n * f)] = g;
     }
+  if (!profile_.empty()) {  // thd across the film: conductance h^3 x 12 (I2 - I1^2/I0), Couette 6 h x 2 I1/I0
+    const Profile& pr = profile_[static_cast<std::size_t>(&land - lands_.data())];
+    for (std::size_t u = 0; u < c.g1.size(); ++u) c.g1[u] *= pr.cond1[u];
+    for (std::size_t u = 0; u < c.g2.size(); ++u) c.g2[u] *= pr.cond2[u];
+    for (int i = 0; i < n; ++i) {
+      const auto w = static_cast<std::size_t>(i), e = static_cast<std::size_t>(i + 1);
+      const double squeeze = -(v[0] * (land.sin_face[e] - land.sin_face[w]) - v[1] * (land.cos_face[e] - land.cos_face[w]));
+      for (int j = 0; j < n_half_; ++j) {
+        const auto fw = static_cast<std::size_t>(i + (n + 1) * j), fe = fw + 1;
+        const double couette = -6.0 * dz * (pr.couette1[fe] * land.h_face[e] - pr.couette1[fw] * land.h_face[w]);
+        c.source[static_cast<std::size_t>(i + n * j)] = couette - 12.0 * dz * squeeze;
+      }
+    }
+    return;
+  }
   if (!viscosity_.empty()) {  // thd: conductance h^3 / mu of the face
     const auto k = static_cast<std::size_t>(&land - lands_.data());
     for (int j = 0; j < n_half_; ++j)
@@ -354,10 +509,21 @@ Eigen::Matrix2d JournalFilm::dforce_dq() {
         }
       apply_fv_operator(land.grid, land.dcoef, p0, land.tmp);
       land.rhs.resize(land.grid.nodes());
-      for (int i = 0; i < n; ++i) {
-        const double ds = 6.0 * dzeta_ *
-                          (trig_face[static_cast<std::size_t>(i + 1)] - trig_face[static_cast<std::size_t>(i)]);
-        for (int j = 0; j < n_half_; ++j) land.rhs[i + n * j] = ds - land.tmp[i + n * j];
+      if (!profile_.empty()) {  // thd across the film: the Couette flux 6 h x (frozen profile factor)
+        const std::vector<double>& c1 = profile_[static_cast<std::size_t>(&land - lands_.data())].couette1;
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n_half_; ++j) {
+            const auto fw = static_cast<std::size_t>(i + (n + 1) * j), fe = fw + 1;
+            const double ds = 6.0 * dzeta_ * (c1[fe] * trig_face[static_cast<std::size_t>(i + 1)] -
+                                              c1[fw] * trig_face[static_cast<std::size_t>(i)]);
+            land.rhs[i + n * j] = ds - land.tmp[i + n * j];
+          }
+      } else {
+        for (int i = 0; i < n; ++i) {
+          const double ds = 6.0 * dzeta_ *
+                            (trig_face[static_cast<std::size_t>(i + 1)] - trig_face[static_cast<std::size_t>(i)]);
+          for (int j = 0; j < n_half_; ++j) land.rhs[i + n * j] = ds - land.tmp[i + n * j];
+        }
       }
       d.col(axis) += force_of_perturbation(land);
     }
@@ -427,6 +593,13 @@ double JournalFilm::friction_integral(const Eigen::Vector2d& q) const {
         const double t = l.theta0 + (i + 0.5) * l.dtheta;
         const double h = 1.0 - q[0] * std::cos(t) - q[1] * std::sin(t);
         const double poiseuille = l.p[i + n * j] > 0.0 ? 0.5 * h * (pe - pw) / l.dtheta : 0.0;
+        if (!profile_.empty()) {  // thd across the film: shear 1/(h I0) + (I1/I0) h dp/dtheta
+          const Profile& pr = profile_[static_cast<std::size_t>(&l - lands_.data())];
+          const auto u = static_cast<std::size_t>(i + n * j), f = static_cast<std::size_t>(i + (n + 1) * j);
+          const double c1 = 0.5 * (pr.couette1[f] + pr.couette1[f + 1]);
+          sum += (pr.shear[u] / h + c1 * poiseuille) * l.dtheta * dzeta_;
+          continue;
+        }
         const double mu = viscosity_.empty() ? 1.0 : viscosity_[static_cast<std::size_t>(&l - lands_.data())][i + n * j];
         sum += (mu / h + poiseuille) * l.dtheta * dzeta_;
       }

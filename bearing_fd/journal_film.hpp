@@ -16,6 +16,7 @@
 
 #include "bearing_fd/journal.hpp"
 #include "bearing_fd/reynolds_fv.hpp"
+#include "bearing_fd/thd_across_film.hpp"
 #include "bearing_fd/thd_energy.hpp"
 
 namespace bullgear::bearing_fd::detail {
@@ -76,6 +77,20 @@ class JournalFilm {
   // the plain mean, the conductance of the boundary face jumps with the node's state and the Picard
   // loop flips the free boundary node back and forth for ever (seen: a 2-cycle of 90 degC).
   void set_viscosity_field(std::vector<Eigen::VectorXd> ratio, std::vector<Eigen::VectorXd> pressurised = {});
+  // The thd model resolved across the film (thd_across_film.hpp): per land, per node (rows, half
+  // length) the viscosity ratios of its N bands (columns; band 0 at the journal). Replaces the
+  // film-averaged field: conductance h^3 x 12 (I2 - I1^2/I0) of the face's profile (band-wise mean
+  // of its two nodes' viscosities, weighted by `pressurised` as set_viscosity_field), Couette flux
+  // 6 h x 2 I1/I0, Couette shear 1/(h I0). Takes effect at the next solve().
+  void set_film_profile(std::vector<Eigen::MatrixXd> band_ratio, std::vector<Eigen::VectorXd> pressurised = {});
+  bool has_film_profile() const { return !profile_.empty(); }
+  // The across-film energy equation of each land at the state of the last solve (units as energy();
+  // `conduction` = 12 k / (rho c_p omega c^2), so that a band's conductance is conduction dtheta
+  // dzeta N / hbar), the journal surface at `journal_temperature`. Without set_film_profile() (an
+  // isoviscous film) on `bands` uniform bands; with it, on the profile's.
+  std::vector<AcrossFilmEnergyResult> energy_across_film(double inlet_temperature, double temperature_scale,
+                                                         double conduction, double journal_temperature,
+                                                         int bands = 0) const;
   const Eigen::VectorXd& land_pressure(int k) const { return lands_[static_cast<std::size_t>(k)].p; }
   // Film-averaged energy equation of each land at the state of the last solve (thd_energy.hpp):
   // dissipation in mu omega^2 R^4 / c, fluxes in omega R^2 c / 12 (half length), so that
@@ -141,6 +156,16 @@ class JournalFilm {
   std::vector<Land> lands_;
   std::vector<Eigen::VectorXd> viscosity_;  // thd: per land node, empty = isoviscous
   std::vector<Eigen::VectorXd> face_weight_;  // thd: per land node, 1 pressurised / 0 cavitated (or empty)
+  // thd across the film: per land, the band viscosities and the profile factors of faces and nodes.
+  struct Profile {
+    int bands = 0;
+    Eigen::MatrixXd node_mu;                  // nodes x bands
+    std::vector<double> cond1, cond2, couette1, shear;  // conductance (faces), Couette flux (dir-1 faces), shear (nodes)
+    Eigen::MatrixXd couette_share1, pressure_share1, pressure_share2;  // faces x bands
+  };
+  std::vector<Profile> profile_;
+  Profile make_profile(std::size_t k, const Eigen::MatrixXd& mu, const Eigen::VectorXd* pressurised) const;
+
   // Viscosity ratio of the face between nodes a and b of land k (a == b on a boundary face).
   double face_viscosity(std::size_t k, int a, int b) const;
   // Full-film Couette flux per direction-1 face and Couette shear power per cell of land k (with

@@ -112,6 +112,14 @@ Json journal_result_json(const JournalResult& r, const JournalBearing& b, double
     if (b.tilting_pad) t["max_temperature_pad"] = r.max_temperature_land;  // the pad index
     t["heat_carried_w"] = finite(r.heat_carried_w, "heat_carried_w");
     t["picard_iterations"] = r.thd_picard_iterations;
+    if (r.across_film_points > 0) {  // the across-film model only
+      t["across_film_points"] = r.across_film_points;
+      t["max_bush_temperature_c"] = finite(r.max_bush_temperature_c, "max_bush_temperature_c");
+      t["max_bush_temperature_theta_deg"] = finite(r.max_bush_temperature_theta_deg, "max_bush_temperature_theta_deg");
+      t["max_bush_temperature_axial_m"] = finite(r.max_bush_temperature_axial_m, "max_bush_temperature_axial_m");
+      t["max_bush_temperature_land"] = r.max_bush_temperature_land;
+      t["journal_temperature_c"] = finite(r.journal_temperature_c, "journal_temperature_c");
+    }
   }
   j["frame"] = "bearing (y, z): theta and rotation from +y toward +z; K_ij = -dF_i/dx_j (docs/bearing-frames.md)";
   j["stiffness_n_per_m"] = matrix_json(r.stiffness_n_per_m);

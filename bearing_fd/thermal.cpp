@@ -5,6 +5,9 @@
 #include <cmath>
 
 namespace bullgear::bearing_fd {
+namespace {
+constexpr int kMaxAcrossFilmPoints = 40;
+}  // namespace
 
 const char* thermal_model_name(ThermalModel m) {
   switch (m) {
@@ -40,6 +43,11 @@ double read_oil_and_thermal(JsonReader& r, ThermalSpec& t) {
     t.hot_oil_carry_over = tr.number_or("hot_oil_carry_over", t.hot_oil_carry_over, Range::closed(0.0, 1.0));
     t.effective_temperature_fraction =
         tr.number_or("effective_temperature_fraction", t.effective_temperature_fraction, Range::closed(0.0, 1.0));
+    if (tr.has("across_film_points")) {
+      if (t.model != ThermalModel::thd)
+        throw InputError(tr.field("across_film_points"), "only allowed with \"model\": \"thd\"");
+      t.across_film_points = tr.integer("across_film_points", 1, kMaxAcrossFilmPoints);
+    }
     tr.finish();
     if (t.model != ThermalModel::isothermal && !t.has_oil)
       throw InputError(tr.field("model"), "\"" + model + "\" needs an oil (\"oil\" and \"supply_temperature_c\") "
@@ -61,6 +69,7 @@ void write_oil_and_thermal(Json& j, const ThermalSpec& t, double viscosity_pa_s)
     j["thermal"] = {{"model", thermal_model_name(t.model)},
                     {"hot_oil_carry_over", t.hot_oil_carry_over},
                     {"effective_temperature_fraction", t.effective_temperature_fraction}};
+  if (t.across_film_points > 0) j["thermal"]["across_film_points"] = t.across_film_points;
 }
 
 void validate(const ThermalSpec& t) {
@@ -74,6 +83,11 @@ void validate(const ThermalSpec& t) {
   check_range("thermal.effective_temperature_fraction", t.effective_temperature_fraction, Range::closed(0.0, 1.0));
   check_range("thermal.temperature_tolerance_c", t.temperature_tolerance_c, Range::positive());
   check_int_range("thermal.max_iterations", t.max_iterations, 2, 1000);
+  if (t.across_film_points != 0) {
+    check_int_range("thermal.across_film_points", t.across_film_points, 1, kMaxAcrossFilmPoints);
+    if (t.model != ThermalModel::thd)
+      throw InputError("thermal.across_film_points", "only allowed with \"model\": \"thd\"");
+  }
   check_range("thermal.heat_capacity_scale", t.heat_capacity_scale, Range::positive());
 }
 

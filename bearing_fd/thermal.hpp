@@ -39,6 +39,10 @@ struct ThermalSpec {
   double supply_temperature_c = 40.0;
   double hot_oil_carry_over = 0.0;              // lambda in [0, 1]
   double effective_temperature_fraction = 0.5;  // kappa in [0, 1]
+  // thd only: 0 (default) = the film-averaged temperature field; N in [1, 40] = the temperature
+  // resolved across the film on N bands with the generalised Reynolds equation (thd_across_film.hpp;
+  // journal bearings: plain, grooved, tilting pad). 7 is a sensible choice (docs/thermal.md).
+  int across_film_points = 0;
   double temperature_tolerance_c = 1e-6;
   int max_iterations = 40;  // effective_temperature: film solves (tilting pads: pad equilibria); thd: Picard iterations
   // Not a file key (tests only): multiplies the oil's rho c_p in both heat balances (the isothermal

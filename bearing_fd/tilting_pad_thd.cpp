@@ -23,11 +23,19 @@ TiltingPadThd::TiltingPadThd(const ThermalSpec& thermal, double reference_viscos
       clearance_(clearance_m),
       inlet_c_(static_cast<std::size_t>(pads), thermal.supply_temperature_c),
       property_c_(static_cast<std::size_t>(pads), thermal.supply_temperature_c),
-      state_(static_cast<std::size_t>(pads)) {}
+      state_(static_cast<std::size_t>(pads)),
+      journal_c_(thermal.supply_temperature_c) {}
 
 void TiltingPadThd::apply(int pad, JournalFilm& film) const {
   if (temperature_.empty()) return;
   const auto k = static_cast<std::size_t>(pad);
+  const auto viscosity_ratio = [&](double c) {
+    return th_.oil.dynamic_viscosity_pa_s(std::clamp(c, kOilMinTemperatureC, kOilMaxTemperatureC)) / mu_ref_;
+  };
+  if (th_.across_film_points > 0) {
+    film.set_film_profile({bands_[k].unaryExpr(viscosity_ratio)}, {pressurised_[k]});
+    return;
+  }
   // An iterate beyond the oil model's range is held at its edge (overheated() judges the result).
   Eigen::VectorXd ratio = temperature_[k].unaryExpr([&](double c) {
     return th_.oil.dynamic_viscosity_pa_s(std::clamp(c, kOilMinTemperatureC, kOilMaxTemperatureC)) / mu_ref_;
@@ -46,15 +54,42 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
     pressurised_.resize(n);
     area_.assign(n, 0.0);
   }
+  const bool across = th_.across_film_points > 0;
   std::vector<ThdEnergyResult> e(n);
-  std::vector<double> theta(n);
+  std::vector<AcrossFilmEnergyResult> ea(across ? n : 0);
+  std::vector<double> theta(n), conduction(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double rho_cp = th_.heat_capacity_scale * th_.oil.density_kg_m3(property_c_[k]) *
                           th_.oil.specific_heat_j_per_kg_k(property_c_[k]);
     theta[k] = 12.0 * mu_ref_ * omega_ * radius_ * radius_ / (rho_cp * clearance_ * clearance_);
+    conduction[k] = 12.0 * th_.oil.thermal_conductivity_w_per_m_k(property_c_[k]) / (rho_cp * omega_ * clearance_ * clearance_);
   }
+  const double journal_before = journal_c_;
   auto solve_pads = [&]() {
-    for (std::size_t k = 0; k < n; ++k) e[k] = films[k]->energy(inlet_c_[k], theta[k]).front();  // a pad is one land
+    if (across) {
+      // The journal's temperature exactly for these films and inlets: the energy equations are
+      // linear in T_J, so the net heat into the journal is affine in it (two solves give the line,
+      // a third the fields at its zero: the classic assumption, no net heat into the journal).
+      const auto net_heat = [&](double tj) {
+        double q = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+          q += films[k]->energy_across_film(inlet_c_[k], theta[k], conduction[k], tj, th_.across_film_points)
+                   .front()
+                   .journal_heat_in;
+        return q;
+      };
+      const double q0 = net_heat(journal_c_), q1 = net_heat(journal_c_ + 1.0);
+      if (std::isfinite(q0) && std::isfinite(q1) && q0 != q1) journal_c_ -= q0 / (q1 - q0);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (across) {  // a pad is one land; the band mean stands in the film-averaged bookkeeping below
+        ea[k] = films[k]->energy_across_film(inlet_c_[k], theta[k], conduction[k], journal_c_,
+                                           th_.across_film_points).front();
+        e[k] = ea[k].audit;
+      } else {
+        e[k] = films[k]->energy(inlet_c_[k], theta[k]).front();
+      }
+    }
     for (std::size_t k = 0; k < n; ++k)
       if (!e[k].temperature.allFinite()) return false;
     return true;
@@ -110,16 +145,33 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
                                     : (t - temperature_[k]).cwiseAbs().maxCoeff());
     PadThdState s;
     s.inlet_temperature_c = inlet_c_[k];
-    s.max_temperature_c = -1e300;
+    s.max_temperature_c = s.max_surface_temperature_c = -1e300;
     const int n1 = f.land_nodes_circumferential(0);
-    for (Eigen::Index m = 0; m < t.size(); ++m)
-      if (t[m] > s.max_temperature_c) {  // first hottest node in node order: deterministic
-        s.max_temperature_c = t[m];
+    for (Eigen::Index m = 0; m < t.size(); ++m) {
+      const double hottest = across ? ea[k].temperature.row(m).maxCoeff() : t[m];
+      if (hottest > s.max_temperature_c) {  // first hottest node in node order: deterministic
+        s.max_temperature_c = hottest;
         s.max_theta_rad = f.node_theta(0, static_cast<int>(m % n1));
         s.max_zeta = f.node_zeta(static_cast<int>(m / n1));
       }
-    s.max_theta_rad = std::fmod(s.max_theta_rad, 2.0 * kPi);
-    if (s.max_theta_rad < 0.0) s.max_theta_rad += 2.0 * kPi;
+      if (across && ea[k].wall_temperature[m] > s.max_surface_temperature_c) {
+        s.max_surface_temperature_c = ea[k].wall_temperature[m];
+        s.max_surface_theta_rad = f.node_theta(0, static_cast<int>(m % n1));
+        s.max_surface_zeta = f.node_zeta(static_cast<int>(m / n1));
+      }
+    }
+    if (across) {
+      change = std::max(change, first ? (ea[k].temperature.array() - th_.supply_temperature_c).abs().maxCoeff()
+                                      : (ea[k].temperature - bands_[k]).cwiseAbs().maxCoeff());
+      if (bands_.size() < n) bands_.resize(n);
+      bands_[k] = ea[k].temperature;
+    } else {
+      s.max_surface_temperature_c = s.max_temperature_c;
+    }
+    for (double* a : {&s.max_theta_rad, &s.max_surface_theta_rad}) {
+      *a = std::fmod(*a, 2.0 * kPi);
+      if (*a < 0.0) *a += 2.0 * kPi;
+    }
     s.mean_temperature_c = t.mean();  // uniform cells on a pad
     s.trailing_temperature_c = e[k].trailing_outflow > 0.0 ? e[k].trailing_heat / e[k].trailing_outflow : inlet_c_[k];
     s.heat_carried_w = 2.0 * rho_cp * flow_scale * (e[k].heat_out - e[k].heat_in);  // both halves
@@ -133,6 +185,7 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
     temperature_[k] = t;
     pressurised_[k] = f.land_pressure(0).unaryExpr([](double v) { return v > 0.0 ? 1.0 : 0.0; });
   }
+  if (across) change = std::max(change, std::abs(journal_c_ - journal_before));
   ++iterations_;
   for (std::size_t k = 0; k < n; ++k) {
     change = std::max(change, std::abs(state_[k].mean_temperature_c - property_c_[k]));
@@ -143,6 +196,13 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
 
 double TiltingPadThd::max_temperature_c() const {
   return state_[static_cast<std::size_t>(max_pad())].max_temperature_c;
+}
+int TiltingPadThd::max_surface_pad() const {
+  int best = 0;
+  for (std::size_t k = 1; k < state_.size(); ++k)
+    if (state_[k].max_surface_temperature_c > state_[static_cast<std::size_t>(best)].max_surface_temperature_c)
+      best = static_cast<int>(k);
+  return best;
 }
 int TiltingPadThd::max_pad() const {
   int best = 0;
@@ -239,6 +299,10 @@ JournalResult solve_tilting_pad_thd(const JournalBearing& bearing, const Journal
   if (thd.iterations() == 0) {  // failed before any energy solve (e.g. the load exceeds the capacity)
     r.inlet_temperature_c = r.effective_temperature_c = r.outlet_temperature_c = r.max_temperature_c =
         th.supply_temperature_c;
+    if (th.across_film_points > 0) {
+      r.across_film_points = th.across_film_points;
+      r.max_bush_temperature_c = r.journal_temperature_c = th.supply_temperature_c;
+    }
     r.viscosity_pa_s = b.viscosity_pa_s;
     return r;
   }
@@ -259,6 +323,15 @@ JournalResult solve_tilting_pad_thd(const JournalBearing& bearing, const Journal
   r.max_temperature_land = thd.max_pad();
   r.heat_carried_w = thd.heat_carried_w();
   r.thd_picard_iterations = thd.iterations();
+  if (th.across_film_points > 0) {
+    const PadThdState& surf = ps[static_cast<std::size_t>(thd.max_surface_pad())];
+    r.across_film_points = th.across_film_points;
+    r.max_bush_temperature_c = surf.max_surface_temperature_c;
+    r.max_bush_temperature_theta_deg = surf.max_surface_theta_rad * 180.0 / kPi;
+    r.max_bush_temperature_axial_m = surf.max_surface_zeta * radius;
+    r.max_bush_temperature_land = thd.max_surface_pad();
+    r.journal_temperature_c = thd.journal_temperature_c();
+  }
   r.viscosity_pa_s = th.oil.dynamic_viscosity_pa_s(r.effective_temperature_c);
   r.sommerfeld_number *= r.viscosity_pa_s / b.viscosity_pa_s;  // at the mean film viscosity
   if (r.tilting_pad)

@@ -35,6 +35,11 @@ struct PadThdState {
   double dissipation_w = 0.0;
   double leading_inflow = 0.0;    // nondimensional (omega R^2 C_p / 12, half length): the mixing weights
   double trailing_outflow = 0.0;
+  // Across the film (across_film_points > 0): max_temperature_c is the hottest band; the pad surface
+  // (the film's temperature at the pad, adiabatic wall) apart.
+  double max_surface_temperature_c = 0.0;
+  double max_surface_theta_rad = 0.0;
+  double max_surface_zeta = 0.0;
 };
 
 class TiltingPadThd {
@@ -57,6 +62,9 @@ class TiltingPadThd {
   double mean_temperature_c() const;    // area mean over the pads
   double outlet_temperature_c() const;  // mixed temperature of all the oil leaving the films
   double heat_carried_w() const;
+  // Across the film: the hottest pad surface (its pad) and the journal's temperature.
+  int max_surface_pad() const;
+  double journal_temperature_c() const { return journal_c_; }
   // true (with the message) if the last field (or, recent, either of the last two) exceeds the oil model.
   bool overheated(std::string& message, bool recent = false) const;
 
@@ -70,6 +78,8 @@ class TiltingPadThd {
   double outflow_ = 0.0, heat_out_ = 0.0;
   double previous_max_c_ = -1e300;
   int iterations_ = 0;
+  std::vector<Eigen::MatrixXd> bands_;  // across the film: per pad, nodes x N
+  double journal_c_ = 0.0;              // across the film: one journal temperature for all pads
 };
 
 // The thd point of a tilting-pad journal (called by solve_tilting_pad_journal for model thd).

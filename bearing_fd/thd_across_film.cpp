@@ -1,0 +1,243 @@
+// Across-film temperature bands and Dowson's generalised Reynolds integrals (thd_across_film.hpp).
+#include "bearing_fd/thd_across_film.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bullgear::bearing_fd::detail {
+
+FilmProfile film_profile(const double* mu, int n) {
+  FilmProfile f{0.0, 0.0, 0.0};
+  const double d = 1.0 / n;
+  for (int m = 0; m < n; ++m) {  // exact integrals of a piecewise-constant 1/mu
+    const double a = m * d, b = (m + 1) * d, phi = 1.0 / mu[m];
+    f.i0 += phi * d;
+    f.i1 += phi * 0.5 * (b * b - a * a);
+    f.i2 += phi * (b * b * b - a * a * a) / 3.0;
+  }
+  return f;
+}
+
+void band_flux_shares(const double* mu, int n, double* couette, double* pressure) {
+  const FilmProfile f = film_profile(mu, n);
+  const double d = 1.0 / n, ys = f.centroid(), total_p = -(f.i2 - f.i1 * f.i1 / f.i0);
+  double i0a = 0.0, i1a = 0.0;  // I0(ybar), I1(ybar) at the band's lower face
+  for (int m = 0; m < n; ++m) {
+    const double a = m * d, b = (m + 1) * d, phi = 1.0 / mu[m];
+    const double int_i0 = i0a * d + 0.5 * phi * d * d;  // integral of I0(ybar) over the band
+    const double int_i1 = i1a * d + 0.5 * phi * ((b * b * b - a * a * a) / 3.0 - a * a * d);
+    couette[m] = (f.i0 * d - int_i0) / f.i1;  // integral of (1 - I0(ybar)/I0) / (I1/I0)
+    pressure[m] = (int_i1 - ys * int_i0) / total_p;
+    i0a += phi * d;
+    i1a += phi * 0.5 * (b * b - a * a);
+  }
+}
+
+void band_dissipation_shares(const double* mu, int n, double a, double b, double c, double* share) {
+  const FilmProfile f = film_profile(mu, n);
+  const double d = 1.0 / n, ys = f.centroid(), ac = a * a + c * c;
+  double sum = 0.0;
+  for (int m = 0; m < n; ++m) {
+    const double s0 = m * d - ys, s1 = (m + 1) * d - ys;
+    // integral of phi ((a s - b)^2 + (c s)^2) ds over the band
+    share[m] = (ac * (s1 * s1 * s1 - s0 * s0 * s0) / 3.0 - a * b * (s1 * s1 - s0 * s0) + b * b * d) / mu[m];
+    sum += share[m];
+  }
+  if (sum > 0.0)
+    for (int m = 0; m < n; ++m) share[m] /= sum;
+  else
+    for (int m = 0; m < n; ++m) share[m] = d;
+}
+
+AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
+  if (in.grid == nullptr || in.coefficients == nullptr || in.pressure == nullptr || in.couette_face == nullptr ||
+      in.couette_cell_power == nullptr || in.performance == nullptr || in.face1_couette_share == nullptr ||
+      in.face1_pressure_share == nullptr || in.face2_pressure_share == nullptr || in.dissipation_share == nullptr ||
+      in.band_conductance == nullptr || in.bands < 1)
+    throw std::invalid_argument("solve_thd_across_film: missing input");
+  const FvGrid& g = *in.grid;
+  const FvCoefficients& c = *in.coefficients;
+  const Eigen::VectorXd& p = *in.pressure;
+  const std::vector<double>& cf = *in.couette_face;
+  const std::vector<double>& cw = *in.couette_cell_power;
+  const FilmPerformance& fp = *in.performance;
+  const int n1 = g.n1, n2 = g.n2, nodes = g.nodes(), nb = in.bands;
+  if (p.size() != nodes || fp.film_fraction.size() != nodes || cw.size() != static_cast<std::size_t>(nodes) ||
+      cf.size() != c.g1.size() || in.face1_couette_share->rows() != static_cast<Eigen::Index>(c.g1.size()) ||
+      in.face2_pressure_share->rows() != static_cast<Eigen::Index>(c.g2.size()) ||
+      in.dissipation_share->rows() != nodes || in.band_conductance->size() != static_cast<std::size_t>(nodes))
+    throw std::invalid_argument("solve_thd_across_film: array sizes do not match the grid");
+  const auto face1 = [&](int f, int j) { return static_cast<Eigen::Index>(f + (n1 + 1) * j); };
+  const auto face2 = [&](int i, int f) { return static_cast<Eigen::Index>(i + n1 * f); };
+  const auto cavitated = [&](int k) { return !(p[k] > 0.0); };
+  const auto cell = [&](int k, int m) { return k * nb + m; };
+  const int unknowns = nodes * nb;
+
+  // Faces of the film-averaged model (thd_energy.cpp), each split into nb band fluxes.
+  enum Kind { other, leading, trailing };
+  struct Face {
+    int a, b;
+    double flux, dissipation;
+    Kind kind;
+    Eigen::Index row;  // into the share matrix
+    int share;         // 0: couette + pressure (direction 1), 1: carried (couette shares), 2: direction 2
+    double couette, pressure_flux;
+  };
+  std::vector<Face> faces;
+  faces.reserve(static_cast<std::size_t>(2 * nodes + n1 + n2));
+  for (int j = 0; j < n2; ++j)
+    for (int f = 0; f <= n1; ++f) {
+      if (g.periodic1 && f == n1) continue;
+      const int w = f > 0 ? g.index(f - 1, j) : (g.periodic1 ? g.index(n1 - 1, j) : -1);
+      const int e = f < n1 ? g.index(f, j) : -1;
+      const double pw = w >= 0 ? p[w] : 0.0, pe = e >= 0 ? p[e] : 0.0;
+      const double gf = c.g1[static_cast<std::size_t>(face1(f, j))], dp = pe - pw;
+      const bool carried = w >= 0 && cavitated(w);
+      const double flux = carried ? fp.carried_outflow[w] : cf[static_cast<std::size_t>(face1(f, j))] - gf * dp;
+      const Kind kind = g.periodic1 ? other : (f == 0 ? leading : (f == n1 ? trailing : other));
+      faces.push_back({w, e, flux, in.pressure_dissipation_factor * gf * dp * dp, kind, face1(f, j), carried ? 1 : 0,
+                       carried ? flux : cf[static_cast<std::size_t>(face1(f, j))], carried ? 0.0 : -gf * dp});
+    }
+  for (int f = 0; f <= n2; ++f)
+    for (int i = 0; i < n1; ++i) {
+      const int s = f > 0 ? g.index(i, f - 1) : -1, n = f < n2 ? g.index(i, f) : -1;
+      const double ps = s >= 0 ? p[s] : 0.0, pn = n >= 0 ? p[n] : 0.0;
+      const double gf = c.g2[static_cast<std::size_t>(face2(i, f))], dp = pn - ps;
+      if (gf == 0.0) continue;
+      faces.push_back({s, n, -gf * dp, in.pressure_dissipation_factor * gf * dp * dp, other, face2(i, f), 2, 0.0, -gf * dp});
+    }
+  const auto band_flux = [&](const Face& fc, int m) {
+    if (fc.share == 2) return fc.pressure_flux * (*in.face2_pressure_share)(fc.row, m);
+    if (fc.share == 1) return fc.couette * (*in.face1_couette_share)(fc.row, m);
+    return fc.couette * (*in.face1_couette_share)(fc.row, m) + fc.pressure_flux * (*in.face1_pressure_share)(fc.row, m);
+  };
+
+  std::vector<double> out(static_cast<std::size_t>(unknowns), 0.0), net(out), rhs(out), phi(static_cast<std::size_t>(nodes), 0.0);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<std::size_t>(nb) * (faces.size() + 3 * static_cast<std::size_t>(nodes)));
+  AcrossFilmEnergyResult r;
+  for (int k = 0; k < nodes; ++k)
+    phi[static_cast<std::size_t>(k)] = (in.full_film_shear ? 1.0 : fp.film_fraction[k]) * cw[static_cast<std::size_t>(k)];
+  for (const Face& fc : faces) {
+    if (fc.a >= 0 && fc.b >= 0) {
+      phi[static_cast<std::size_t>(fc.a)] += 0.5 * fc.dissipation;
+      phi[static_cast<std::size_t>(fc.b)] += 0.5 * fc.dissipation;
+    } else {
+      phi[static_cast<std::size_t>(fc.a >= 0 ? fc.a : fc.b)] += fc.dissipation;
+    }
+    for (int m = 0; m < nb; ++m) {  // upwind per band: a band may flow against the face's net flux
+      const double q = band_flux(fc, m);
+      const int up = q >= 0.0 ? fc.a : fc.b, down = q >= 0.0 ? fc.b : fc.a;
+      const double aq = std::abs(q);
+      if (up >= 0) {
+        out[static_cast<std::size_t>(cell(up, m))] += aq;
+        net[static_cast<std::size_t>(cell(up, m))] -= aq;
+      }
+      if (down >= 0) {
+        net[static_cast<std::size_t>(cell(down, m))] += aq;
+        if (up >= 0)
+          trip.emplace_back(cell(down, m), cell(up, m), -aq);
+        else
+          rhs[static_cast<std::size_t>(cell(down, m))] += aq * in.inlet_temperature;
+      }
+    }
+  }
+  // Columns: the mass defect spread over the bands, the flux between bands from the band balances,
+  // conduction across the film and to the journal, the dissipation by the local profile's shares.
+  std::vector<double> defect(static_cast<std::size_t>(nodes), 0.0);
+  for (int k = 0; k < nodes; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    double column = 0.0;
+    for (int m = 0; m < nb; ++m) column += net[static_cast<std::size_t>(cell(k, m))];
+    const double d = -column / nb;  // per band: > 0 created (enters at T_in), < 0 removed (leaves at T)
+    defect[ku] = d;
+    const double kappa = (*in.band_conductance)[ku];
+    double v = 0.0;  // flux from band m-1 into band m (towards the stationary wall)
+    for (int m = 0; m < nb; ++m) {
+      const int u = cell(k, m);
+      const auto uu = static_cast<std::size_t>(u);
+      double diag = out[uu] + std::max(-d, 0.0);
+      rhs[uu] += std::max(d, 0.0) * in.inlet_temperature +
+                 in.temperature_scale * phi[ku] * (*in.dissipation_share)(k, m);
+      if (v < 0.0) diag += -v;  // band m feeds band m-1
+      if (v > 0.0) trip.emplace_back(u, cell(k, m - 1), -v);
+      const double v_next = m + 1 < nb ? v + net[uu] + d : 0.0;  // into band m+1
+      if (m + 1 < nb) {
+        if (v_next > 0.0) diag += v_next;
+        if (v_next < 0.0) trip.emplace_back(u, cell(k, m + 1), v_next);
+        diag += kappa;
+        trip.emplace_back(u, cell(k, m + 1), -kappa);
+      }
+      if (m > 0) {
+        diag += kappa;
+        trip.emplace_back(u, cell(k, m - 1), -kappa);
+      } else {
+        diag += 2.0 * kappa;
+        rhs[uu] += 2.0 * kappa * in.journal_temperature;
+      }
+      if (!(diag > 0.0)) {  // no flow, no conduction: holds the inlet temperature
+        diag = 1.0;
+        rhs[uu] = in.inlet_temperature;
+      }
+      trip.emplace_back(u, u, diag);
+      v = v_next;
+    }
+  }
+  Eigen::SparseMatrix<double> a(unknowns, unknowns);
+  a.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(a);
+  if (lu.info() != Eigen::Success) throw std::runtime_error("thd across film: singular energy matrix");
+  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), unknowns);
+  const Eigen::VectorXd t = lu.solve(b);
+  r.temperature = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(t.data(), nodes, nb);
+  r.mean_temperature = r.temperature.rowwise().mean();
+  r.wall_temperature.resize(nodes);
+  for (int k = 0; k < nodes; ++k)  // T = T_w + beta s^2 (zero gradient at the wall) through the last two bands
+    r.wall_temperature[k] = nb == 1 ? r.temperature(k, 0)
+                                    : r.temperature(k, nb - 1) - (r.temperature(k, nb - 2) - r.temperature(k, nb - 1)) / 8.0;
+
+  ThdEnergyResult& au = r.audit;
+  au.temperature = r.mean_temperature;
+  for (int k = 0; k < nodes; ++k) au.dissipation += phi[static_cast<std::size_t>(k)];
+  for (const Face& fc : faces) {
+    if (fc.a >= 0 && fc.b >= 0) continue;
+    const int inside = fc.a >= 0 ? fc.a : fc.b;
+    for (int m = 0; m < nb; ++m) {
+      const double q = band_flux(fc, m);
+      const bool leaving = (fc.a >= 0) == (q >= 0.0);
+      const double aq = std::abs(q), tb = r.temperature(inside, m);
+      if (leaving) {
+        au.heat_out += aq * tb;
+        au.outflow += aq;
+      } else {
+        au.heat_in += aq * in.inlet_temperature;
+      }
+      if (fc.kind == trailing) {
+        au.trailing_outflow += q;
+        au.trailing_heat += q * (q >= 0.0 ? tb : in.inlet_temperature);
+      }
+      if (fc.kind == leading) au.leading_inflow += q;
+    }
+  }
+  for (int k = 0; k < nodes; ++k) {
+    const double d = defect[static_cast<std::size_t>(k)], kappa2 = 2.0 * (*in.band_conductance)[static_cast<std::size_t>(k)];
+    for (int m = 0; m < nb; ++m) {
+      if (d > 0.0) au.heat_in += d * in.inlet_temperature;
+      if (d < 0.0) {
+        au.heat_out -= d * r.temperature(k, m);
+        au.outflow -= d;
+      }
+    }
+    r.journal_heat_in += kappa2 * (in.journal_temperature - r.temperature(k, 0));
+    r.journal_conductance += kappa2;
+    r.journal_weighted += kappa2 * r.temperature(k, 0);
+  }
+  return r;
+}
+
+}  // namespace bullgear::bearing_fd::detail
