@@ -162,8 +162,16 @@ JournalFilm::Profile JournalFilm::make_profile(std::size_t k, const Eigen::Matri
 std::vector<AcrossFilmEnergyResult> JournalFilm::energy_across_film(double inlet_temperature, double temperature_scale,
                                                                     double conduction, double journal_temperature,
                                                                     int bands) const {
-  if (profile_.empty() && bands < 1) throw std::logic_error("journal film: energy_across_film without bands");
   std::vector<AcrossFilmEnergyResult> out;
+  for (const AcrossFilmEnergy& e : energy_across_film_systems(temperature_scale, conduction, bands))
+    out.push_back(e.solve(inlet_temperature, journal_temperature));
+  return out;
+}
+
+std::vector<AcrossFilmEnergy> JournalFilm::energy_across_film_systems(double temperature_scale, double conduction,
+                                                                      int bands) const {
+  if (profile_.empty() && bands < 1) throw std::logic_error("journal film: energy_across_film without bands");
+  std::vector<AcrossFilmEnergy> out;
   std::vector<double> couette_face, couette_cell, kappa, share;
   for (std::size_t k = 0; k < lands_.size(); ++k) {
     const Land& l = lands_[k];
@@ -209,10 +217,8 @@ std::vector<AcrossFilmEnergyResult> JournalFilm::energy_across_film(double inlet
     in.face2_pressure_share = &pr.pressure_share2;
     in.dissipation_share = &diss;
     in.band_conductance = &kappa;
-    in.inlet_temperature = inlet_temperature;
     in.temperature_scale = temperature_scale;
-    in.journal_temperature = journal_temperature;
-    out.push_back(solve_thd_across_film(in));
+    out.emplace_back(in);
   }
   return out;
 }

@@ -91,6 +91,9 @@ class JournalFilm {
   std::vector<AcrossFilmEnergyResult> energy_across_film(double inlet_temperature, double temperature_scale,
                                                          double conduction, double journal_temperature,
                                                          int bands = 0) const;
+  // The same, factorised once per land: solve(T_in, T_J) for any inlet and journal temperature.
+  std::vector<AcrossFilmEnergy> energy_across_film_systems(double temperature_scale, double conduction,
+                                                           int bands = 0) const;
   const Eigen::VectorXd& land_pressure(int k) const { return lands_[static_cast<std::size_t>(k)].p; }
   // Film-averaged energy equation of each land at the state of the last solve (thd_energy.hpp):
   // dissipation in mu omega^2 R^4 / c, fluxes in omega R^2 c / 12 (half length), so that

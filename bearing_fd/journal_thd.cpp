@@ -124,14 +124,26 @@ double JournalThd::update(const JournalFilm& film) {
   return change;
 }
 
-// Across the film: the same summary from the band fields; the journal's temperature by the Jacobi
-// update T_J = (sum kappa T_band0) / (sum kappa), which makes the net heat into the journal zero at
-// the fixed point (the classic adiabatic-journal assumption: over a revolution the journal gives
-// back what it takes).
+// Across the film: the same summary from the band fields; the journal at the temperature that makes
+// the net heat into it zero (the classic assumption: over a revolution the journal gives back what
+// it takes; its own conduction keeps its surface at one temperature).
 double JournalThd::update_across_film(const JournalFilm& film, double rho_cp, double theta) {
   const double conductivity = th_.oil.thermal_conductivity_w_per_m_k(property_c_);
   const double conduction = 12.0 * conductivity / (rho_cp * omega_ * clearance_ * clearance_);
-  const std::vector<AcrossFilmEnergyResult> e = film.energy_across_film(inlet_c_, theta, conduction, journal_c_);
+  // The journal's temperature exactly for this film and inlet: the energy equation is linear in
+  // T_J, so the net heat into the journal is affine in it; two solves give the line, the third the
+  // field at its zero (no net heat into the journal).
+  const double journal_before = journal_c_;
+  const std::vector<AcrossFilmEnergy> systems = film.energy_across_film_systems(theta, conduction);
+  const auto net_heat = [&](double tj) {
+    double q = 0.0;
+    for (const AcrossFilmEnergy& a : systems) q += a.solve(inlet_c_, tj).journal_heat_in;
+    return q;
+  };
+  const double q0 = net_heat(journal_c_), q1 = net_heat(journal_c_ + 1.0);
+  if (std::isfinite(q0) && std::isfinite(q1) && q0 != q1) journal_c_ -= q0 / (q1 - q0);
+  std::vector<AcrossFilmEnergyResult> e;
+  for (const AcrossFilmEnergy& a : systems) e.push_back(a.solve(inlet_c_, journal_c_));
   const double power_scale = mu_ref_ * omega_ * omega_ * std::pow(radius_, 4) / clearance_;
   const double flow_scale = omega_ * radius_ * radius_ * clearance_ / 12.0;
   JournalThdSummary s;
@@ -141,7 +153,7 @@ double JournalThd::update_across_film(const JournalFilm& film, double rho_cp, do
   s.across_film_points = th_.across_film_points;
   s.journal_temperature_c = journal_c_;
   double change = 0.0, area = 0.0, area_t = 0.0, heat_out = 0.0, heat_in = 0.0, outflow = 0.0, diss = 0.0;
-  double trailing = 0.0, trailing_heat = 0.0, leading = 0.0, wall_k = 0.0, wall_kt = 0.0, journal_in = 0.0;
+  double trailing = 0.0, trailing_heat = 0.0, leading = 0.0, journal_in = 0.0;
   for (std::size_t k = 0; k < e.size(); ++k) {
     const Eigen::MatrixXd& t = e[k].temperature;
     const int n = film.land_nodes_circumferential(static_cast<int>(k));
@@ -170,8 +182,6 @@ double JournalThd::update_across_film(const JournalFilm& film, double rho_cp, do
     trailing += e[k].audit.trailing_outflow;
     trailing_heat += e[k].audit.trailing_heat;
     leading += e[k].audit.leading_inflow;
-    wall_k += e[k].journal_conductance;
-    wall_kt += e[k].journal_weighted;
     journal_in += e[k].journal_heat_in;
   }
   s.mean_temperature_c = area_t / area;
@@ -203,9 +213,7 @@ double JournalThd::update_across_film(const JournalFilm& film, double rho_cp, do
   }
   change = std::max(change, std::abs(inlet - inlet_c_));
   inlet_c_ = inlet;
-  const double journal = wall_k > 0.0 ? wall_kt / wall_k : journal_c_;
-  change = std::max(change, std::abs(journal - journal_c_));
-  journal_c_ = journal;
+  change = std::max(change, std::abs(journal_c_ - journal_before));
   change = std::max(change, std::abs(s.mean_temperature_c - property_c_));
   property_c_ = std::clamp(s.mean_temperature_c, kOilMinTemperatureC, kOilMaxTemperatureC);
   return change;

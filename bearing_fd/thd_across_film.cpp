@@ -2,7 +2,7 @@
 #include "bearing_fd/thd_across_film.hpp"
 
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +53,32 @@ void band_dissipation_shares(const double* mu, int n, double a, double b, double
     for (int m = 0; m < n; ++m) share[m] = d;
 }
 
-AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
+struct AcrossFilmEnergy::Impl {
+  int nodes = 0, nb = 1;
+  // Row-major: the band rows of a column are consecutive (cell = node * nb + band).
+  Eigen::SparseMatrix<double, Eigen::RowMajor> a;
+  Eigen::VectorXd rhs0, rhs_in, rhs_j;  // rhs = rhs0 + T_in rhs_in + T_J rhs_j
+  struct Boundary {
+    int inside, band;
+    double q;
+    bool leaving;
+    int kind;  // 0 other, 1 leading, 2 trailing
+  };
+  std::vector<Boundary> boundary;
+  std::vector<double> defect, kappa;
+  double dissipation = 0.0;
+  Eigen::VectorXd sweep(const Eigen::VectorXd& b, double start) const;
+  // The solution is affine in the two temperatures: x = x_diss + T_in x_in + T_J (1 - x_in) (a
+  // constant solves the homogeneous problem: the rows of A sum to the inflow and journal parts of
+  // the right-hand side), so two solves serve every (T_in, T_J).
+  Eigen::VectorXd x_diss, x_in;
+};
+
+AcrossFilmEnergy::AcrossFilmEnergy(AcrossFilmEnergy&&) noexcept = default;
+AcrossFilmEnergy& AcrossFilmEnergy::operator=(AcrossFilmEnergy&&) noexcept = default;
+AcrossFilmEnergy::~AcrossFilmEnergy() = default;
+
+AcrossFilmEnergy::AcrossFilmEnergy(const AcrossFilmEnergyInput& in) : impl_(std::make_unique<Impl>()) {
   if (in.grid == nullptr || in.coefficients == nullptr || in.pressure == nullptr || in.couette_face == nullptr ||
       in.couette_cell_power == nullptr || in.performance == nullptr || in.face1_couette_share == nullptr ||
       in.face1_pressure_share == nullptr || in.face2_pressure_share == nullptr || in.dissipation_share == nullptr ||
@@ -71,6 +96,9 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
       in.face2_pressure_share->rows() != static_cast<Eigen::Index>(c.g2.size()) ||
       in.dissipation_share->rows() != nodes || in.band_conductance->size() != static_cast<std::size_t>(nodes))
     throw std::invalid_argument("solve_thd_across_film: array sizes do not match the grid");
+  Impl& im = *impl_;
+  im.nodes = nodes;
+  im.nb = nb;
   const auto face1 = [&](int f, int j) { return static_cast<Eigen::Index>(f + (n1 + 1) * j); };
   const auto face2 = [&](int i, int f) { return static_cast<Eigen::Index>(i + n1 * f); };
   const auto cavitated = [&](int k) { return !(p[k] > 0.0); };
@@ -81,7 +109,7 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
   enum Kind { other, leading, trailing };
   struct Face {
     int a, b;
-    double flux, dissipation;
+    double dissipation;
     Kind kind;
     Eigen::Index row;  // into the share matrix
     int share;         // 0: couette + pressure (direction 1), 1: carried (couette shares), 2: direction 2
@@ -96,19 +124,20 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
       const int e = f < n1 ? g.index(f, j) : -1;
       const double pw = w >= 0 ? p[w] : 0.0, pe = e >= 0 ? p[e] : 0.0;
       const double gf = c.g1[static_cast<std::size_t>(face1(f, j))], dp = pe - pw;
+      // Out of a cavitated cell: what its striated film carries (film_performance.hpp), split as Couette.
       const bool carried = w >= 0 && cavitated(w);
-      const double flux = carried ? fp.carried_outflow[w] : cf[static_cast<std::size_t>(face1(f, j))] - gf * dp;
       const Kind kind = g.periodic1 ? other : (f == 0 ? leading : (f == n1 ? trailing : other));
-      faces.push_back({w, e, flux, in.pressure_dissipation_factor * gf * dp * dp, kind, face1(f, j), carried ? 1 : 0,
-                       carried ? flux : cf[static_cast<std::size_t>(face1(f, j))], carried ? 0.0 : -gf * dp});
+      faces.push_back({w, e, in.pressure_dissipation_factor * gf * dp * dp, kind, face1(f, j), carried ? 1 : 0,
+                       carried ? fp.carried_outflow[w] : cf[static_cast<std::size_t>(face1(f, j))],
+                       carried ? 0.0 : -gf * dp});
     }
   for (int f = 0; f <= n2; ++f)
     for (int i = 0; i < n1; ++i) {
       const int s = f > 0 ? g.index(i, f - 1) : -1, n = f < n2 ? g.index(i, f) : -1;
       const double ps = s >= 0 ? p[s] : 0.0, pn = n >= 0 ? p[n] : 0.0;
       const double gf = c.g2[static_cast<std::size_t>(face2(i, f))], dp = pn - ps;
-      if (gf == 0.0) continue;
-      faces.push_back({s, n, -gf * dp, in.pressure_dissipation_factor * gf * dp * dp, other, face2(i, f), 2, 0.0, -gf * dp});
+      if (gf == 0.0) continue;  // a symmetry plane (journal mid-plane) carries nothing
+      faces.push_back({s, n, in.pressure_dissipation_factor * gf * dp * dp, other, face2(i, f), 2, 0.0, -gf * dp});
     }
   const auto band_flux = [&](const Face& fc, int m) {
     if (fc.share == 2) return fc.pressure_flux * (*in.face2_pressure_share)(fc.row, m);
@@ -116,10 +145,12 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
     return fc.couette * (*in.face1_couette_share)(fc.row, m) + fc.pressure_flux * (*in.face1_pressure_share)(fc.row, m);
   };
 
-  std::vector<double> out(static_cast<std::size_t>(unknowns), 0.0), net(out), rhs(out), phi(static_cast<std::size_t>(nodes), 0.0);
+  std::vector<double> out(static_cast<std::size_t>(unknowns), 0.0), net(out), phi(static_cast<std::size_t>(nodes), 0.0);
+  im.rhs0 = Eigen::VectorXd::Zero(unknowns);
+  im.rhs_in = im.rhs0;
+  im.rhs_j = im.rhs0;
   std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(nb) * (faces.size() + 3 * static_cast<std::size_t>(nodes)));
-  AcrossFilmEnergyResult r;
+  trip.reserve(static_cast<std::size_t>(nb) * (faces.size() + 5 * static_cast<std::size_t>(nodes)));
   for (int k = 0; k < nodes; ++k)
     phi[static_cast<std::size_t>(k)] = (in.full_film_shear ? 1.0 : fp.film_fraction[k]) * cw[static_cast<std::size_t>(k)];
   for (const Face& fc : faces) {
@@ -142,27 +173,34 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
         if (up >= 0)
           trip.emplace_back(cell(down, m), cell(up, m), -aq);
         else
-          rhs[static_cast<std::size_t>(cell(down, m))] += aq * in.inlet_temperature;
+          im.rhs_in[cell(down, m)] += aq;  // from beyond the boundary, at T_in
+      }
+      if (fc.a < 0 || fc.b < 0) {
+        const int inside = fc.a >= 0 ? fc.a : fc.b;
+        im.boundary.push_back({inside, m, q, (fc.a >= 0) == (q >= 0.0),
+                               fc.kind == leading ? 1 : (fc.kind == trailing ? 2 : 0)});
       }
     }
   }
   // Columns: the mass defect spread over the bands, the flux between bands from the band balances,
   // conduction across the film and to the journal, the dissipation by the local profile's shares.
-  std::vector<double> defect(static_cast<std::size_t>(nodes), 0.0);
+  im.defect.assign(static_cast<std::size_t>(nodes), 0.0);
+  im.kappa.assign(in.band_conductance->begin(), in.band_conductance->end());
   for (int k = 0; k < nodes; ++k) {
     const auto ku = static_cast<std::size_t>(k);
+    im.dissipation += phi[ku];
     double column = 0.0;
     for (int m = 0; m < nb; ++m) column += net[static_cast<std::size_t>(cell(k, m))];
     const double d = -column / nb;  // per band: > 0 created (enters at T_in), < 0 removed (leaves at T)
-    defect[ku] = d;
-    const double kappa = (*in.band_conductance)[ku];
+    im.defect[ku] = d;
+    const double kappa = im.kappa[ku];
     double v = 0.0;  // flux from band m-1 into band m (towards the stationary wall)
     for (int m = 0; m < nb; ++m) {
       const int u = cell(k, m);
       const auto uu = static_cast<std::size_t>(u);
       double diag = out[uu] + std::max(-d, 0.0);
-      rhs[uu] += std::max(d, 0.0) * in.inlet_temperature +
-                 in.temperature_scale * phi[ku] * (*in.dissipation_share)(k, m);
+      im.rhs_in[u] += std::max(d, 0.0);
+      im.rhs0[u] += in.temperature_scale * phi[ku] * (*in.dissipation_share)(k, m);
       if (v < 0.0) diag += -v;  // band m feeds band m-1
       if (v > 0.0) trip.emplace_back(u, cell(k, m - 1), -v);
       const double v_next = m + 1 < nb ? v + net[uu] + d : 0.0;  // into band m+1
@@ -177,67 +215,128 @@ AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
         trip.emplace_back(u, cell(k, m - 1), -kappa);
       } else {
         diag += 2.0 * kappa;
-        rhs[uu] += 2.0 * kappa * in.journal_temperature;
+        im.rhs_j[u] += 2.0 * kappa;
       }
       if (!(diag > 0.0)) {  // no flow, no conduction: holds the inlet temperature
         diag = 1.0;
-        rhs[uu] = in.inlet_temperature;
+        im.rhs0[u] = 0.0;
+        im.rhs_j[u] = 0.0;
+        im.rhs_in[u] = 1.0;
       }
       trip.emplace_back(u, u, diag);
       v = v_next;
     }
   }
-  Eigen::SparseMatrix<double> a(unknowns, unknowns);
-  a.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-  lu.compute(a);
-  if (lu.info() != Eigen::Success) throw std::runtime_error("thd across film: singular energy matrix");
-  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), unknowns);
-  const Eigen::VectorXd t = lu.solve(b);
+  im.a.resize(unknowns, unknowns);
+  im.a.setFromTriplets(trip.begin(), trip.end());
+  im.x_diss = im.sweep(im.rhs0, 0.0);
+  im.x_in = im.sweep(im.rhs_in, 1.0);
+}
+
+// Block Gauss-Seidel by columns: each column's bands (conduction and the flux between bands: a
+// tridiagonal block) are solved exactly (Thomas), the columns coupled only by upwind convection,
+// swept forward and backward in node order (the sliding direction, then away from the mid-plane)
+// so that the main flow is solved in one pass and back flows in a few. Why not a direct solve: the
+// 3-D band system (N x nodes unknowns) fills in heavily; UMFPACK took ~25 ms for the 1680 unknowns
+// of one Fillon pad at N = 7, the sweeps take well under 1 ms. Every row is weakly diagonally
+// dominant (the band balance: diagonal - off-diagonals = created oil + journal conduction >= 0),
+// irreducibly so through the inflows and the journal: the sweeps converge.
+Eigen::VectorXd AcrossFilmEnergy::Impl::sweep(const Eigen::VectorXd& b, double start) const {
+  const int cols = nodes;
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(b.size(), start);
+  std::vector<double> lo(static_cast<std::size_t>(nb)), di(lo), up(lo), r(lo);
+  const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
+  for (int it = 0; it < 2000; ++it) {
+    double change = 0.0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int kk = 0; kk < cols; ++kk) {
+        const int k = pass == 0 ? kk : cols - 1 - kk;
+        const int base = k * nb;
+        for (int m = 0; m < nb; ++m) {
+          const int u = base + m;
+          double rhs = b[u], d = 0.0, l = 0.0, h = 0.0;
+          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator e(a, u); e; ++e) {
+            const auto v = static_cast<int>(e.col());
+            if (v == u)
+              d += e.value();
+            else if (v == u - 1 && m > 0)
+              l += e.value();
+            else if (v == u + 1 && m + 1 < nb)
+              h += e.value();
+            else
+              rhs -= e.value() * x[v];
+          }
+          lo[static_cast<std::size_t>(m)] = l;
+          di[static_cast<std::size_t>(m)] = d;
+          up[static_cast<std::size_t>(m)] = h;
+          r[static_cast<std::size_t>(m)] = rhs;
+        }
+        for (int m = 1; m < nb; ++m) {  // Thomas
+          const auto mu = static_cast<std::size_t>(m);
+          const double w = lo[mu] / di[mu - 1];
+          di[mu] -= w * up[mu - 1];
+          r[mu] -= w * r[mu - 1];
+        }
+        for (int m = nb - 1; m >= 0; --m) {
+          const auto mu = static_cast<std::size_t>(m);
+          const double v = (r[mu] - (m + 1 < nb ? up[mu] * x[base + m + 1] : 0.0)) / di[mu];
+          change = std::max(change, std::abs(v - x[base + m]));
+          x[base + m] = v;
+        }
+      }
+    if (!std::isfinite(change)) break;
+    if (change <= 1e-13 * std::max(scale, x.cwiseAbs().maxCoeff())) return x;
+  }
+  throw std::runtime_error("thd across film: the band energy sweeps did not converge");
+}
+
+AcrossFilmEnergyResult AcrossFilmEnergy::solve(double inlet_temperature, double journal_temperature) const {
+  const Impl& im = *impl_;
+  const int nodes = im.nodes, nb = im.nb;
+  const Eigen::VectorXd t =
+      im.x_diss + inlet_temperature * im.x_in + journal_temperature * (Eigen::VectorXd::Ones(im.x_in.size()) - im.x_in);
+  AcrossFilmEnergyResult r;
   r.temperature = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(t.data(), nodes, nb);
   r.mean_temperature = r.temperature.rowwise().mean();
   r.wall_temperature.resize(nodes);
   for (int k = 0; k < nodes; ++k)  // T = T_w + beta s^2 (zero gradient at the wall) through the last two bands
     r.wall_temperature[k] = nb == 1 ? r.temperature(k, 0)
                                     : r.temperature(k, nb - 1) - (r.temperature(k, nb - 2) - r.temperature(k, nb - 1)) / 8.0;
-
   ThdEnergyResult& au = r.audit;
   au.temperature = r.mean_temperature;
-  for (int k = 0; k < nodes; ++k) au.dissipation += phi[static_cast<std::size_t>(k)];
-  for (const Face& fc : faces) {
-    if (fc.a >= 0 && fc.b >= 0) continue;
-    const int inside = fc.a >= 0 ? fc.a : fc.b;
-    for (int m = 0; m < nb; ++m) {
-      const double q = band_flux(fc, m);
-      const bool leaving = (fc.a >= 0) == (q >= 0.0);
-      const double aq = std::abs(q), tb = r.temperature(inside, m);
-      if (leaving) {
-        au.heat_out += aq * tb;
-        au.outflow += aq;
-      } else {
-        au.heat_in += aq * in.inlet_temperature;
-      }
-      if (fc.kind == trailing) {
-        au.trailing_outflow += q;
-        au.trailing_heat += q * (q >= 0.0 ? tb : in.inlet_temperature);
-      }
-      if (fc.kind == leading) au.leading_inflow += q;
+  au.dissipation = im.dissipation;
+  for (const Impl::Boundary& bd : im.boundary) {
+    const double aq = std::abs(bd.q), tb = r.temperature(bd.inside, bd.band);
+    if (bd.leaving) {
+      au.heat_out += aq * tb;
+      au.outflow += aq;
+    } else {
+      au.heat_in += aq * inlet_temperature;
     }
+    if (bd.kind == 2) {
+      au.trailing_outflow += bd.q;
+      au.trailing_heat += bd.q * (bd.q >= 0.0 ? tb : inlet_temperature);
+    }
+    if (bd.kind == 1) au.leading_inflow += bd.q;
   }
   for (int k = 0; k < nodes; ++k) {
-    const double d = defect[static_cast<std::size_t>(k)], kappa2 = 2.0 * (*in.band_conductance)[static_cast<std::size_t>(k)];
+    const double d = im.defect[static_cast<std::size_t>(k)], kappa2 = 2.0 * im.kappa[static_cast<std::size_t>(k)];
     for (int m = 0; m < nb; ++m) {
-      if (d > 0.0) au.heat_in += d * in.inlet_temperature;
+      if (d > 0.0) au.heat_in += d * inlet_temperature;
       if (d < 0.0) {
         au.heat_out -= d * r.temperature(k, m);
         au.outflow -= d;
       }
     }
-    r.journal_heat_in += kappa2 * (in.journal_temperature - r.temperature(k, 0));
+    r.journal_heat_in += kappa2 * (journal_temperature - r.temperature(k, 0));
     r.journal_conductance += kappa2;
     r.journal_weighted += kappa2 * r.temperature(k, 0);
   }
   return r;
+}
+
+AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in) {
+  return AcrossFilmEnergy(in).solve(in.inlet_temperature, in.journal_temperature);
 }
 
 }  // namespace bullgear::bearing_fd::detail

@@ -25,6 +25,7 @@
 // (conduction over half a band). Summed over all bands: heat out - heat in = theta * sum phi + the heat
 // conducted in from the journal, exactly (to the direct solve's round-off).
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "bearing_fd/film_performance.hpp"
@@ -84,6 +85,24 @@ struct AcrossFilmEnergyResult {
   double journal_weighted = 0.0;     // sum of wall conductance x T(band 0)
 };
 
+// The band system of one film, factorised once: its matrix depends on the film (fluxes, shares,
+// conductances) only, the right-hand side is affine in the inlet and journal temperatures, so the
+// callers' loops on T_in and T_J (tilting pads: the mixing between pads; the journal's zero net
+// heat) cost back-substitutions only. inlet_temperature / journal_temperature of the input are unused.
+class AcrossFilmEnergy {
+ public:
+  explicit AcrossFilmEnergy(const AcrossFilmEnergyInput& in);
+  AcrossFilmEnergy(AcrossFilmEnergy&&) noexcept;
+  AcrossFilmEnergy& operator=(AcrossFilmEnergy&&) noexcept;
+  ~AcrossFilmEnergy();
+  AcrossFilmEnergyResult solve(double inlet_temperature, double journal_temperature) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One solve: AcrossFilmEnergy(in).solve(in.inlet_temperature, in.journal_temperature).
 AcrossFilmEnergyResult solve_thd_across_film(const AcrossFilmEnergyInput& in);
 
 }  // namespace bullgear::bearing_fd::detail

@@ -65,6 +65,10 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
     conduction[k] = 12.0 * th_.oil.thermal_conductivity_w_per_m_k(property_c_[k]) / (rho_cp * omega_ * clearance_ * clearance_);
   }
   const double journal_before = journal_c_;
+  std::vector<AcrossFilmEnergy> systems;  // across the film: each pad's band system, factorised once
+  if (across)
+    for (std::size_t k = 0; k < n; ++k)
+      systems.push_back(std::move(films[k]->energy_across_film_systems(theta[k], conduction[k], th_.across_film_points).front()));
   auto solve_pads = [&]() {
     if (across) {
       // The journal's temperature exactly for these films and inlets: the energy equations are
@@ -72,10 +76,7 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
       // a third the fields at its zero: the classic assumption, no net heat into the journal).
       const auto net_heat = [&](double tj) {
         double q = 0.0;
-        for (std::size_t k = 0; k < n; ++k)
-          q += films[k]->energy_across_film(inlet_c_[k], theta[k], conduction[k], tj, th_.across_film_points)
-                   .front()
-                   .journal_heat_in;
+        for (std::size_t k = 0; k < n; ++k) q += systems[k].solve(inlet_c_[k], tj).journal_heat_in;
         return q;
       };
       const double q0 = net_heat(journal_c_), q1 = net_heat(journal_c_ + 1.0);
@@ -83,8 +84,7 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
     }
     for (std::size_t k = 0; k < n; ++k) {
       if (across) {  // a pad is one land; the band mean stands in the film-averaged bookkeeping below
-        ea[k] = films[k]->energy_across_film(inlet_c_[k], theta[k], conduction[k], journal_c_,
-                                           th_.across_film_points).front();
+        ea[k] = systems[k].solve(inlet_c_[k], journal_c_);
         e[k] = ea[k].audit;
       } else {
         e[k] = films[k]->energy(inlet_c_[k], theta[k]).front();
