@@ -228,15 +228,6 @@ JournalResult solve_journal(const JournalBearing& bearing, const JournalOperatin
     r.max_temperature_land = s.max_land;
     r.heat_carried_w = s.heat_carried_w;
     r.thd_picard_iterations = s.picard_iterations;
-    if (th.across_film_points > 0) {
-      if (s.picard_iterations == 0) s.max_bush_temperature_c = s.journal_temperature_c = th.supply_temperature_c;
-      r.across_film_points = th.across_film_points;
-      r.max_bush_temperature_c = s.max_bush_temperature_c;
-      r.max_bush_temperature_theta_deg = s.max_bush_theta_rad * 180.0 / kPi;
-      r.max_bush_temperature_axial_m = s.max_bush_zeta * 0.5 * b.diameter_m;
-      r.max_bush_temperature_land = s.max_bush_land;
-      r.journal_temperature_c = s.journal_temperature_c;
-    }
     r.viscosity_pa_s = th.oil.dynamic_viscosity_pa_s(s.mean_temperature_c);
     r.sommerfeld_number *= r.viscosity_pa_s / b.viscosity_pa_s;  // at the mean film viscosity
     return r;

@@ -128,6 +128,13 @@ void validate(const JournalBearing& b) {
   else
     check_range("viscosity_pa_s", b.viscosity_pa_s, Range::positive());
   if (b.thermal.model != ThermalModel::isothermal) validate(b.thermal);
+  // docs/thermal.md "Across the film": tilting-pad journals only so far (on fixed-geometry journals,
+  // with their large striated zones, the Picard loop of the band fields did not converge).
+  if (b.thermal.across_film_points != 0 && !b.tilting_pad)
+    throw InputError("thermal.across_film_points",
+                     "value " + std::to_string(b.thermal.across_film_points) +
+                         ": the temperature across the film is available for tilting-pad journals only "
+                         "(\"geometry\": \"tilting_pad\"); omit the key for the film-averaged thd");
   if (b.cavitation == Cavitation::none)
     throw InputError("cavitation", "\"none\" (full Sommerfeld) is not a bearing model; use \"reynolds\" or \"half_sommerfeld\"");
   if (b.grid_circumferential != 0)

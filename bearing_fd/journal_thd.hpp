@@ -25,16 +25,6 @@ struct JournalThdSummary {
   double heat_carried_w = 0.0;        // heat convected out minus in (adiabatic: = the dissipation)
   double dissipation_w = 0.0;         // viscous dissipation of the cells (both halves)
   int picard_iterations = 0;          // energy solves
-  // Across the film (thermal.across_film_points N > 0; thd_across_film.hpp): max_temperature_c is
-  // the hottest band anywhere in the film; the bush surface (stationary wall, adiabatic) and the
-  // journal (one temperature, zero net heat flux into it) separately.
-  int across_film_points = 0;
-  double max_bush_temperature_c = 0.0;
-  double max_bush_theta_rad = 0.0;
-  double max_bush_zeta = 0.0;
-  int max_bush_land = 0;
-  double journal_temperature_c = 0.0;
-  double journal_heat_w = 0.0;        // conducted from the journal into the film (0 at convergence)
 };
 
 class JournalThd {
@@ -60,10 +50,7 @@ class JournalThd {
   double mu_ref_, omega_, radius_, clearance_;
   bool grooved_;
   double inlet_c_, property_c_;
-  std::vector<Eigen::VectorXd> temperature_;  // film-averaged: per node; across the film: the band mean
-  std::vector<Eigen::MatrixXd> bands_;        // across the film: per land, nodes x N band temperatures
-  double journal_c_ = 0.0;                    // across the film: the journal's temperature
-  double update_across_film(const JournalFilm& film, double rho_cp, double theta);
+  std::vector<Eigen::VectorXd> temperature_;
   std::vector<Eigen::VectorXd> pressurised_;  // of the state the field was computed from (empty at first)
   JournalThdSummary summary_;
   double previous_max_c_ = -1e300;  // T_max of the update before the last

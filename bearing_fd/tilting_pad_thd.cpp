@@ -57,10 +57,11 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
   const bool across = th_.across_film_points > 0;
   std::vector<ThdEnergyResult> e(n);
   std::vector<AcrossFilmEnergyResult> ea(across ? n : 0);
-  std::vector<double> theta(n), conduction(n);
+  std::vector<double> theta(n), conduction(n), heat_units(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double rho_cp = th_.heat_capacity_scale * th_.oil.density_kg_m3(property_c_[k]) *
                           th_.oil.specific_heat_j_per_kg_k(property_c_[k]);
+    heat_units[k] = rho_cp;  // a pad's flux x temperature units in heat: x rho c_p of that pad
     theta[k] = 12.0 * mu_ref_ * omega_ * radius_ * radius_ / (rho_cp * clearance_ * clearance_);
     conduction[k] = 12.0 * th_.oil.thermal_conductivity_w_per_m_k(property_c_[k]) / (rho_cp * omega_ * clearance_ * clearance_);
   }
@@ -76,7 +77,7 @@ double TiltingPadThd::update(const std::vector<const JournalFilm*>& films) {
       // a third the fields at its zero: the classic assumption, no net heat into the journal).
       const auto net_heat = [&](double tj) {
         double q = 0.0;
-        for (std::size_t k = 0; k < n; ++k) q += systems[k].solve(inlet_c_[k], tj).journal_heat_in;
+        for (std::size_t k = 0; k < n; ++k) q += heat_units[k] * systems[k].solve(inlet_c_[k], tj).journal_heat_in;
         return q;
       };
       const double q0 = net_heat(journal_c_), q1 = net_heat(journal_c_ + 1.0);
