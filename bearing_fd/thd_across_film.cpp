@@ -67,6 +67,9 @@ struct AcrossFilmEnergy::Impl {
   std::vector<Boundary> boundary;
   std::vector<double> defect, kappa;
   double dissipation = 0.0;
+  std::vector<double> lower, pivot, upper, off_val;  // prepare(): factorised column blocks, couplings
+  std::vector<int> off_start, off_col;
+  void prepare();
   Eigen::VectorXd sweep(const Eigen::VectorXd& b, double start) const;
   // The solution is affine in the two temperatures: x = x_diss + T_in x_in + T_J (1 - x_in) (a
   // constant solves the homogeneous problem: the rows of A sum to the inflow and journal parts of
@@ -229,8 +232,51 @@ AcrossFilmEnergy::AcrossFilmEnergy(const AcrossFilmEnergyInput& in) : impl_(std:
   }
   im.a.resize(unknowns, unknowns);
   im.a.setFromTriplets(trip.begin(), trip.end());
+  im.prepare();
   im.x_diss = im.sweep(im.rhs0, 0.0);
   im.x_in = im.sweep(im.rhs_in, 1.0);
+}
+
+// Block Gauss-Seidel by columns: each column's bands (conduction and the flux between bands: a
+// tridiagonal block) are solved exactly (Thomas), the columns coupled only by upwind convection,
+// swept forward and backward in node order (the sliding direction, then away from the mid-plane)
+// so that the main flow is solved in one pass and back flows in a few. Why not a direct solve: the
+// 3-D band system (N x nodes unknowns) fills in heavily; UMFPACK took ~25 ms for the 1680 unknowns
+// of one Fillon pad at N = 7, the sweeps take well under 1 ms. Every row is weakly diagonally
+// dominant (the band balance: diagonal - off-diagonals = created oil + journal conduction >= 0),
+// irreducibly so through the inflows and the journal: the sweeps converge.
+void AcrossFilmEnergy::Impl::prepare() {
+  // Per column: the tridiagonal band block, Thomas-factorised once, and the off-column couplings.
+  const int unknowns = nodes * nb;
+  lower.assign(static_cast<std::size_t>(unknowns), 0.0);
+  pivot = lower;
+  upper = lower;
+  off_start.assign(static_cast<std::size_t>(unknowns) + 1, 0);
+  off_col.clear();
+  off_val.clear();
+  for (int u = 0; u < unknowns; ++u) {
+    const int m = u % nb;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator e(a, u); e; ++e) {
+      const auto v = static_cast<int>(e.col());
+      if (v == u)
+        pivot[static_cast<std::size_t>(u)] += e.value();
+      else if (v == u - 1 && m > 0)
+        lower[static_cast<std::size_t>(u)] += e.value();
+      else if (v == u + 1 && m + 1 < nb)
+        upper[static_cast<std::size_t>(u)] += e.value();
+      else {
+        off_col.push_back(v);
+        off_val.push_back(e.value());
+      }
+    }
+    off_start[static_cast<std::size_t>(u) + 1] = static_cast<int>(off_col.size());
+  }
+  for (int k = 0; k < nodes; ++k)
+    for (int m = 1; m < nb; ++m) {  // Thomas: lower becomes the multiplier, pivot the eliminated diagonal
+      const auto u = static_cast<std::size_t>(k * nb + m);
+      lower[u] /= pivot[u - 1];
+      pivot[u] -= lower[u] * upper[u - 1];
+    }
 }
 
 // Block Gauss-Seidel by columns: each column's bands (conduction and the flux between bands: a
@@ -244,7 +290,7 @@ AcrossFilmEnergy::AcrossFilmEnergy(const AcrossFilmEnergyInput& in) : impl_(std:
 Eigen::VectorXd AcrossFilmEnergy::Impl::sweep(const Eigen::VectorXd& b, double start) const {
   const int cols = nodes;
   Eigen::VectorXd x = Eigen::VectorXd::Constant(b.size(), start);
-  std::vector<double> lo(static_cast<std::size_t>(nb)), di(lo), up(lo), r(lo);
+  std::vector<double> r(static_cast<std::size_t>(nb));
   const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
   for (int it = 0; it < 2000; ++it) {
     double change = 0.0;
@@ -253,39 +299,21 @@ Eigen::VectorXd AcrossFilmEnergy::Impl::sweep(const Eigen::VectorXd& b, double s
         const int k = pass == 0 ? kk : cols - 1 - kk;
         const int base = k * nb;
         for (int m = 0; m < nb; ++m) {
-          const int u = base + m;
-          double rhs = b[u], d = 0.0, l = 0.0, h = 0.0;
-          for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator e(a, u); e; ++e) {
-            const auto v = static_cast<int>(e.col());
-            if (v == u)
-              d += e.value();
-            else if (v == u - 1 && m > 0)
-              l += e.value();
-            else if (v == u + 1 && m + 1 < nb)
-              h += e.value();
-            else
-              rhs -= e.value() * x[v];
-          }
-          lo[static_cast<std::size_t>(m)] = l;
-          di[static_cast<std::size_t>(m)] = d;
-          up[static_cast<std::size_t>(m)] = h;
-          r[static_cast<std::size_t>(m)] = rhs;
-        }
-        for (int m = 1; m < nb; ++m) {  // Thomas
-          const auto mu = static_cast<std::size_t>(m);
-          const double w = lo[mu] / di[mu - 1];
-          di[mu] -= w * up[mu - 1];
-          r[mu] -= w * r[mu - 1];
+          const auto u = static_cast<std::size_t>(base + m);
+          double rhs = b[base + m];
+          for (int e = off_start[u]; e < off_start[u + 1]; ++e)
+            rhs -= off_val[static_cast<std::size_t>(e)] * x[off_col[static_cast<std::size_t>(e)]];
+          r[static_cast<std::size_t>(m)] = m > 0 ? rhs - lower[u] * r[static_cast<std::size_t>(m - 1)] : rhs;
         }
         for (int m = nb - 1; m >= 0; --m) {
-          const auto mu = static_cast<std::size_t>(m);
-          const double v = (r[mu] - (m + 1 < nb ? up[mu] * x[base + m + 1] : 0.0)) / di[mu];
+          const auto u = static_cast<std::size_t>(base + m);
+          const double v = (r[static_cast<std::size_t>(m)] - (m + 1 < nb ? upper[u] * x[base + m + 1] : 0.0)) / pivot[u];
           change = std::max(change, std::abs(v - x[base + m]));
           x[base + m] = v;
         }
       }
     if (!std::isfinite(change)) break;
-    if (change <= 1e-13 * std::max(scale, x.cwiseAbs().maxCoeff())) return x;
+    if (change <= 1e-12 * std::max(scale, x.cwiseAbs().maxCoeff())) return x;
   }
   throw std::runtime_error("thd across film: the band energy sweeps did not converge");
 }

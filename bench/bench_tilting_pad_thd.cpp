@@ -2,6 +2,7 @@
 // isothermal point (issue 14: a thd point <= 20x an isothermal one, an effective-temperature point
 // <= 2x): equilibrium + pad-reduced coefficients, cold start, thread CPU time. Each pair is measured
 // interleaved (iso, thermal, iso, thermal, ...) and the medians compared.
+// Also thd with the temperature across the film (across_film_points 7).
 //   bench_tilting_pad_thd [repeats=9] [inner=3]
 #include <algorithm>
 #include <cstdio>
@@ -58,6 +59,11 @@ int main(int argc, char** argv) {
     j["thermal"]["model"] = "effective_temperature";
     const JournalBearing eff = journal_bearing_from_json(j, "eff");
     compare("fillon_1992_4pad 3000 rpm 10 kN", iso, eff, {3000.0, 10000.0, 0.0}, repeats, inner, "effective");
+    // thd with the temperature across the film (docs/thermal.md "Across the film"), N = 7.
+    j["thermal"]["model"] = "thd";
+    j["thermal"]["across_film_points"] = 7;
+    const JournalBearing across = journal_bearing_from_json(j, "across");
+    compare("fillon_1992_4pad 3000 rpm 10 kN", iso, across, {3000.0, 10000.0, 0.0}, repeats, inner, "thd N=7");
   }
   {
     Json j = read_json_file(dir + "igc_pinion_tpjb.json");
@@ -73,6 +79,11 @@ int main(int argc, char** argv) {
     const JournalBearing eff = journal_bearing_from_json(j, "eff");
     compare("igc_pinion_tpjb VG32 40 degC 12000 rpm 2500 N", iso, eff, {12000.0, 2500.0, 0.0}, repeats, inner,
             "effective");
+    j["thermal"]["model"] = "thd";
+    j["thermal"]["across_film_points"] = 7;
+    const JournalBearing across = journal_bearing_from_json(j, "across");
+    compare("igc_pinion_tpjb VG32 40 degC 12000 rpm 2500 N", iso, across, {12000.0, 2500.0, 0.0}, repeats, inner,
+            "thd N=7");
   }
   return 0;
 }

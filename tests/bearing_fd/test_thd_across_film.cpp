@@ -183,7 +183,7 @@ TEST_CASE("thd across film: plane Couette flow, exact parabolic and quartic T(y)
     }
     if (n > 1) CHECK(std::abs(r.wall_temperature[0] - (tj + 0.5 * heat / k) - offset) < 1e-11);
     // All the dissipation leaves through the journal (4 nodes), nothing is convected.
-    CHECK(std::abs(r.journal_heat_in + 4.0 * heat) < 1e-9);  // the sweeps stop at 1e-13 of the temperature
+    CHECK(std::abs(r.journal_heat_in + 4.0 * heat) < 1e-9);  // the sweeps stop at 1e-12 of the temperature
     CHECK(std::abs(r.audit.heat_out - r.audit.heat_in) < 1e-11);
   }
   // (2) The dissipation of a Couette-Poiseuille profile, tau = a (y - 1/2) - b (band_dissipation_shares):
