@@ -179,12 +179,13 @@ TEST_CASE("thd across film: plane Couette flow, exact parabolic and quartic T(y)
     const double d = 1.0 / n, offset = heat / k * d * d / 8.0;
     for (int m = 0; m < n; ++m) {
       const double y = (m + 0.5) * d;
-      CHECK(std::abs(r.temperature(0, m) - (tj + heat / k * (y - 0.5 * y * y)) - offset) < 1e-11);
+      // 1e-9: the block Gauss-Seidel sweeps stop at a change of 1e-12 of the temperature (~45 K here)
+      CHECK(std::abs(r.temperature(0, m) - (tj + heat / k * (y - 0.5 * y * y)) - offset) < 1e-9);
     }
-    if (n > 1) CHECK(std::abs(r.wall_temperature[0] - (tj + 0.5 * heat / k) - offset) < 1e-11);
+    if (n > 1) CHECK(std::abs(r.wall_temperature[0] - (tj + 0.5 * heat / k) - offset) < 1e-9);
     // All the dissipation leaves through the journal (4 nodes), nothing is convected.
     CHECK(std::abs(r.journal_heat_in + 4.0 * heat) < 1e-9);  // the sweeps stop at 1e-12 of the temperature
-    CHECK(std::abs(r.audit.heat_out - r.audit.heat_in) < 1e-11);
+    CHECK(std::abs(r.audit.heat_out - r.audit.heat_in) < 1e-9);
   }
   // (2) The dissipation of a Couette-Poiseuille profile, tau = a (y - 1/2) - b (band_dissipation_shares):
   //     s = Q (a (y - 1/2) - b)^2 / D, D = a^2/12 + b^2, so T is a quartic:
