@@ -41,7 +41,7 @@ struct ThermalSpec {
   double effective_temperature_fraction = 0.5;  // kappa in [0, 1]
   // thd only: 0 (default) = the film-averaged temperature field; N in [1, 40] = the temperature
   // resolved across the film on N bands with the generalised Reynolds equation (thd_across_film.hpp;
-  // journal bearings: plain, grooved, tilting pad). 7 is a sensible choice (docs/thermal.md).
+  // tilting-pad journals only so far: an input error elsewhere). 7 is a sensible choice (docs/thermal.md).
   int across_film_points = 0;
   double temperature_tolerance_c = 1e-6;
   int max_iterations = 40;  // effective_temperature: film solves (tilting pads: pad equilibria); thd: Picard iterations

@@ -25,7 +25,7 @@ void validate_at(const ThrustBearing& b, const std::string& at) {
   if (b.thermal.across_film_points != 0)  // docs/thermal.md: the across-film model is journal-only so far
     throw InputError(join(at, "thermal.across_film_points"),
                      "value " + std::to_string(b.thermal.across_film_points) +
-                         ": the temperature across the film is not available for thrust bearings (journal bearings "
+                         ": the temperature across the film is not available for thrust bearings (tilting-pad journals "
                          "only; omit the key for the film-averaged thd)");
   if (b.thermal.has_oil || b.thermal.model != ThermalModel::isothermal)
     validate(b.thermal);

@@ -10,6 +10,11 @@
 // lambda = thermal.hot_oil_carry_over, solved exactly around the pads for the films of each
 // iteration (update()). rho c_p of a pad at the area mean of its own field.
 //
+// With thermal.across_film_points N > 0 every pad carries N bands across its film instead
+// (thd_across_film.hpp): the generalised Reynolds equation of the band viscosities, the pad
+// adiabatic, the journal at one temperature with zero net heat into it over all pads (solved exactly
+// at each update: the band systems are affine in it).
+//
 // The outer Picard loop (solve_tilting_pad_thd) wraps the journal + pad-tilt equilibrium:
 // equilibrium at a frozen field (warm-started from the previous state z: journal and tilts), then
 // the energy equations give the next fields and inlet temperatures; until nothing changes by more
