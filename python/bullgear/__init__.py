@@ -106,7 +106,10 @@ class JournalResult(_Result):
     inlet_temperature_c, effective_temperature_c, outlet_temperature_c, max_temperature_c (degC),
     film_solves; model "thd" also max_temperature_theta_deg (deg, bearing frame, from +y toward +z),
     max_temperature_axial_m (m from the mid-plane), max_temperature_land (index; tilting pads also
-    max_temperature_pad), heat_carried_w (W), picard_iterations. tilting_pad (tilting-pad bearings):
+    max_temperature_pad), heat_carried_w (W), picard_iterations; with across_film_points (tilting
+    pads) also across_film_points, max_bush_temperature_c (degC, the pad surface),
+    max_bush_temperature_theta_deg, max_bush_temperature_axial_m, max_bush_temperature_land,
+    journal_temperature_c. tilting_pad (tilting-pad bearings):
     pad_clearance_m, whirl_ratio, full_coefficients, pads[k] with pivot_deg (deg), tilt_rad (rad),
     tilt_displacement_m, pivot_deflection_m, min_film_thickness_m (m), load_n, radial_load_n,
     tangential_load_n (N), max_pressure_pa (Pa), friction_power_w (W); with "thd" also

@@ -99,6 +99,13 @@ std::string to_table_text(const JournalResult& r, const bearing_fd::JournalBeari
       line("  on land", r.max_temperature_land, "");
       line("heat carried", r.heat_carried_w, "W (out - in; adiabatic: = power loss)");
       line("Picard iterations", r.thd_picard_iterations, "");
+      if (r.across_film_points > 0) {  // docs/thermal.md "Across the film"
+        line("across-film points", r.across_film_points, "");
+        line("max pad/bush surface temp.", r.max_bush_temperature_c, "degC");
+        line("  at theta", r.max_bush_temperature_theta_deg, "deg (bearing frame)");
+        line("  on land/pad", r.max_bush_temperature_land, "");
+        line("journal temperature", r.journal_temperature_c, "degC (zero net heat)");
+      }
     }
   }
   o << "bearing frame (y, z), columns y z:\n";
