@@ -10,6 +10,11 @@
 // lambda = thermal.hot_oil_carry_over, solved exactly around the pads for the films of each
 // iteration (update()). rho c_p of a pad at the area mean of its own field.
 //
+// With thermal.across_film_points N > 0 every pad carries N bands across its film instead
+// (thd_across_film.hpp): the generalised Reynolds equation of the band viscosities, the pad
+// adiabatic, the journal at one temperature with zero net heat into it over all pads (solved exactly
+// at each update: the band systems are affine in it).
+//
 // The outer Picard loop (solve_tilting_pad_thd) wraps the journal + pad-tilt equilibrium:
 // equilibrium at a frozen field (warm-started from the previous state z: journal and tilts), then
 // the energy equations give the next fields and inlet temperatures; until nothing changes by more
@@ -35,6 +40,11 @@ struct PadThdState {
   double dissipation_w = 0.0;
   double leading_inflow = 0.0;    // nondimensional (omega R^2 C_p / 12, half length): the mixing weights
   double trailing_outflow = 0.0;
+  // Across the film (across_film_points > 0): max_temperature_c is the hottest band; the pad surface
+  // (the film's temperature at the pad, adiabatic wall) apart.
+  double max_surface_temperature_c = 0.0;
+  double max_surface_theta_rad = 0.0;
+  double max_surface_zeta = 0.0;
 };
 
 class TiltingPadThd {
@@ -57,6 +67,9 @@ class TiltingPadThd {
   double mean_temperature_c() const;    // area mean over the pads
   double outlet_temperature_c() const;  // mixed temperature of all the oil leaving the films
   double heat_carried_w() const;
+  // Across the film: the hottest pad surface (its pad) and the journal's temperature.
+  int max_surface_pad() const;
+  double journal_temperature_c() const { return journal_c_; }
   // true (with the message) if the last field (or, recent, either of the last two) exceeds the oil model.
   bool overheated(std::string& message, bool recent = false) const;
 
@@ -70,6 +83,8 @@ class TiltingPadThd {
   double outflow_ = 0.0, heat_out_ = 0.0;
   double previous_max_c_ = -1e300;
   int iterations_ = 0;
+  std::vector<Eigen::MatrixXd> bands_;  // across the film: per pad, nodes x N
+  double journal_c_ = 0.0;              // across the film: one journal temperature for all pads
 };
 
 // The thd point of a tilting-pad journal (called by solve_tilting_pad_journal for model thd).
