@@ -284,10 +284,11 @@ struct Simulation::Impl {
   void check_state() const {
     // Branch-free first (the loop vectorises; this runs at every step): a NaN or infinite q or v, or
     // an arc beyond the limit, fails one of the comparisons. Then the loop below names the DOF.
-    bool ok = true;
+    int ok = 1;  // ints, not bools: `&` on purpose (no short circuit, no branch)
     const double big = std::numeric_limits<double>::max();
     for (int i = 0; i < n; ++i)
-      ok &= (std::abs(nmk.q[i]) <= big) & (std::abs(nmk.v[i]) <= big) & (bc * std::abs(nmk.q[i]) <= opt.divergence_limit_m);
+      ok &= static_cast<int>(std::abs(nmk.q[i]) <= big) & static_cast<int>(std::abs(nmk.v[i]) <= big) &
+            static_cast<int>(bc * std::abs(nmk.q[i]) <= opt.divergence_limit_m);
     if (ok) return;
     for (int i = 0; i < n; ++i) {
       const double arc = bc * std::abs(nmk.q[i]);  // m, or m of arc on the base circle
