@@ -132,8 +132,9 @@ class ThrustResult(_Result):
     """
 
 
-def _journal_solve(self, speed_rpm: float, load_n: float, load_angle_deg: float = 0.0, grid=None) -> JournalResult:
-    return JournalResult(self._solve(speed_rpm, load_n, load_angle_deg, grid))
+def _journal_solve(self, speed_rpm: float, load_n: float, load_angle_deg: float = 0.0, grid=None,
+                   factorization: str = "umfpack") -> JournalResult:
+    return JournalResult(self._solve(speed_rpm, load_n, load_angle_deg, grid, factorization))
 
 
 def _thrust_solve(self, speed_rpm: float, load_n: float, whirl_ratio: float = 1.0, grid=None) -> ThrustResult:
@@ -144,8 +145,10 @@ _journal_solve.__doc__ = """Static equilibrium and dynamic coefficients at one o
 
 speed_rpm: journal speed (r/min, > 0); load_n: static load magnitude (N, > 0); load_angle_deg: its
 direction from +y toward +z (the rotation direction); grid: (circumferential, axial) node counts, or
-None for the bearing file's grid / the default. Releases the GIL. Raises InputError (bad input, or a
-load beyond the capacity: field "load_n") or ComputationError (no convergence)."""
+None for the bearing file's grid / the default; factorization: "umfpack" (default) or "cholmod", the
+film-block solver as ``bullgear journal --factorization`` (the same point to ~1e-12, faster;
+docs/performance/journal.md). Releases the GIL. Raises InputError (bad input, or a load beyond the
+capacity: field "load_n") or ComputationError (no convergence)."""
 _thrust_solve.__doc__ = """Equilibrium and axial stiffness/damping at one point (as ``bullgear thrust``).
 
 speed_rpm: runner speed (r/min); load_n: total axial load (N); whirl_ratio: whirl frequency / shaft

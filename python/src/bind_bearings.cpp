@@ -73,12 +73,18 @@ void bind_bearings(py::module_& m) {
            "The specification as given (a dict with the bearing file's keys).")
       .def(
           "_solve",
-          [](const PyJournalBearing& b, double speed_rpm, double load_n, double load_angle_deg, const py::object& grid) {
+          [](const PyJournalBearing& b, double speed_rpm, double load_n, double load_angle_deg, const py::object& grid,
+             const std::string& factorization) {
             check_range("speed_rpm", speed_rpm, Range::positive());
             check_range("load_n", load_n, Range::positive());
             check_range("load_angle_deg", load_angle_deg, Range::any());
             bearing_fd::JournalOptions o;
             read_grid(grid, 8, 4000, 2, 4000, "circumferential", "axial", o.n_circumferential, o.n_axial);
+            // As the CLI's --factorization (docs/performance/journal.md): the film-block solver.
+            if (factorization == "cholmod")
+              o.factorization = bearing_fd::FvFactorization::cholmod;
+            else if (factorization != "umfpack")
+              throw InputError("factorization", "\"" + factorization + "\" is not one of \"umfpack\", \"cholmod\"");
             throw_if_invalid(o.validate());  // JournalOptions' ranges (the grid's message names "grid" above)
             JournalResult r;
             {
@@ -93,7 +99,8 @@ void bind_bearings(py::module_& m) {
             }
             return json_to_py(bearing_fd::journal_result_json(r, b.bearing, speed_rpm, load_n, load_angle_deg));
           },
-          py::arg("speed_rpm"), py::arg("load_n"), py::arg("load_angle_deg") = 0.0, py::arg("grid") = py::none());
+          py::arg("speed_rpm"), py::arg("load_n"), py::arg("load_angle_deg") = 0.0, py::arg("grid") = py::none(),
+          py::arg("factorization") = "umfpack");
 
   py::class_<PyThrustBearing>(m, "ThrustBearing", "Thrust bearing specification (bearing file, \"type\": \"thrust\").")
       .def_static(

@@ -36,6 +36,22 @@ def test_journal_equals_cli(speed, load, angle, grid):
     assert r.eccentricity_ratio == expected["eccentricity_ratio"]
 
 
+def test_journal_cholmod_equals_cli_cholmod_and_umfpack():
+    expected = cli_json("journal", "--bearing", PINION, "--speed-rpm", 9000, "--load-n", 1500,
+                        "--factorization", "cholmod")
+    expected.pop("provenance")
+    b = bullgear.JournalBearing.from_json(PINION)
+    r = b.solve(9000, 1500, factorization="cholmod")
+    assert r.to_dict() == expected  # the CLI's CHOLMOD point, every digit
+    u = b.solve(9000, 1500)  # UMFPACK: the same point to round-off (the factorisations differ)
+    assert r.eccentricity_ratio == pytest.approx(u.eccentricity_ratio, rel=1e-9)
+    np.testing.assert_allclose(r.stiffness_n_per_m, u.stiffness_n_per_m, rtol=1e-8, atol=1e-8 * abs(u.stiffness_n_per_m).max())
+    np.testing.assert_allclose(r.damping_ns_per_m, u.damping_ns_per_m, rtol=1e-8, atol=1e-8 * abs(u.damping_ns_per_m).max())
+    with pytest.raises(bullgear.InputError) as e:
+        b.solve(9000, 1500, factorization="lu")
+    assert e.value.field == "factorization" and '"umfpack", "cholmod"' in str(e.value)
+
+
 def test_journal_from_dict_equals_from_file():
     spec = json.loads(PINION.read_text())
     a = bullgear.JournalBearing.from_json(spec).solve(9000, 1500)
