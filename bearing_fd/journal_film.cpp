@@ -203,21 +203,13 @@ std::vector<AcrossFilmEnergy> JournalFilm::energy_across_film_systems(double tem
         for (int m = 0; m < nb; ++m) diss(node, m) = share[static_cast<std::size_t>(m)];
       }
     AcrossFilmEnergyInput in;
-    in.grid = &l.grid;
-    in.coefficients = &l.coef;
-    in.pressure = &l.p;
-    in.couette_face = &couette_face;
-    in.couette_cell_power = &couette_cell;
-    in.performance = &fp;
-    in.full_film_shear = full_film_shear_;
-    in.pressure_dissipation_factor = 1.0 / 12.0;
+    fill_energy_input(l, couette_face, couette_cell, fp, 0.0, temperature_scale, in);
     in.bands = nb;
     in.face1_couette_share = &pr.couette_share1;
     in.face1_pressure_share = &pr.pressure_share1;
     in.face2_pressure_share = &pr.pressure_share2;
     in.dissipation_share = &diss;
     in.band_conductance = &kappa;
-    in.temperature_scale = temperature_scale;
     out.emplace_back(in);
   }
   return out;
@@ -258,6 +250,21 @@ FilmPerformance JournalFilm::land_performance(std::size_t k, std::vector<double>
   return film_performance(in);
 }
 
+void JournalFilm::fill_energy_input(const Land& l, const std::vector<double>& couette_face,
+                                    const std::vector<double>& couette_cell, const FilmPerformance& fp,
+                                    double inlet_temperature, double temperature_scale, ThdEnergyInput& in) const {
+  in.grid = &l.grid;
+  in.coefficients = &l.coef;
+  in.pressure = &l.p;
+  in.couette_face = &couette_face;
+  in.couette_cell_power = &couette_cell;
+  in.performance = &fp;
+  in.full_film_shear = full_film_shear_;
+  in.pressure_dissipation_factor = 1.0 / 12.0;  // as in performance(): power = couette + g dp^2 / 12
+  in.inlet_temperature = inlet_temperature;
+  in.temperature_scale = temperature_scale;
+}
+
 std::vector<ThdEnergyResult> JournalFilm::energy(double inlet_temperature, double temperature_scale) const {
   std::vector<ThdEnergyResult> out;
   std::vector<double> couette_face, couette_cell;
@@ -265,16 +272,7 @@ std::vector<ThdEnergyResult> JournalFilm::energy(double inlet_temperature, doubl
     const Land& l = lands_[k];
     const FilmPerformance fp = land_performance(k, couette_face, couette_cell);
     ThdEnergyInput in;
-    in.grid = &l.grid;
-    in.coefficients = &l.coef;
-    in.pressure = &l.p;
-    in.couette_face = &couette_face;
-    in.couette_cell_power = &couette_cell;
-    in.performance = &fp;
-    in.full_film_shear = full_film_shear_;
-    in.pressure_dissipation_factor = 1.0 / 12.0;  // as in performance(): power = couette + g dp^2 / 12
-    in.inlet_temperature = inlet_temperature;
-    in.temperature_scale = temperature_scale;
+    fill_energy_input(l, couette_face, couette_cell, fp, inlet_temperature, temperature_scale, in);
     out.push_back(solve_thd_energy(in));
   }
   return out;

@@ -190,6 +190,11 @@ class JournalFilm {
   void couette_arrays(const Land& l, std::size_t k, std::vector<double>& face, std::vector<double>& cell) const;
   // film_performance of land k (its Couette arrays filled into the two buffers, which energy() reuses).
   FilmPerformance land_performance(std::size_t k, std::vector<double>& couette_face, std::vector<double>& couette_cell) const;
+  // The energy equation's input for land l at its last solve (film-averaged, or the base of the
+  // across-film one): the buffers and fp as land_performance filled them.
+  void fill_energy_input(const Land& l, const std::vector<double>& couette_face, const std::vector<double>& couette_cell,
+                         const FilmPerformance& fp, double inlet_temperature, double temperature_scale,
+                         ThdEnergyInput& in) const;
 };
 
 // The two derivative matrices of the film force at the state of the film's last solve():

@@ -52,15 +52,9 @@ void band_flux_shares(const double* mu, int n, double* couette, double* pressure
 // (nondimensional: a = h dp/dx, c = h dp/dz, b = 1 / (h I0) in the units of mu_ref U / c).
 void band_dissipation_shares(const double* mu, int n, double a, double b, double c, double* share);
 
-struct AcrossFilmEnergyInput {
-  const FvGrid* grid = nullptr;
-  const FvCoefficients* coefficients = nullptr;  // g1, g2 of the solve (with the profile factors)
-  const Eigen::VectorXd* pressure = nullptr;
-  const std::vector<double>* couette_face = nullptr;        // as film_performance (with the profile)
-  const std::vector<double>* couette_cell_power = nullptr;  // full film, with the profile
-  const FilmPerformance* performance = nullptr;
-  bool full_film_shear = false;
-  double pressure_dissipation_factor = 1.0;
+// The film-averaged energy equation's input (its coefficients and Couette arrays those of the solve with
+// the profile factors, its temperatures the band model's inlet and scale), plus the bands.
+struct AcrossFilmEnergyInput : ThdEnergyInput {
   int bands = 1;
   const Eigen::MatrixXd* face1_couette_share = nullptr;   // direction-1 faces x bands
   const Eigen::MatrixXd* face1_pressure_share = nullptr;  // direction-1 faces x bands
@@ -69,8 +63,6 @@ struct AcrossFilmEnergyInput {
   // Conductance between two band centres of node k (k A / (c h dybar), caller's flux units); the
   // journal wall to band 0 is twice it (half a band).
   const std::vector<double>* band_conductance = nullptr;
-  double inlet_temperature = 0.0;
-  double temperature_scale = 0.0;
   double journal_temperature = 0.0;
 };
 

@@ -106,6 +106,38 @@ double max_error_periodic(int n1, int n2) {
   return e;
 }
 
+// A pad-like problem on n1 x n2 nodes (direction 1 around the film): variable conductances and a
+// converging-diverging source cos(waves * pi * x) + 0.05 j, so that the LCP cavitates part of it.
+FvCoefficients pad_problem(int n1, int n2, double waves) {
+  FvCoefficients c;
+  c.g1.resize(static_cast<std::size_t>((n1 + 1) * n2));
+  c.g2.resize(static_cast<std::size_t>(n1 * (n2 + 1)));
+  for (std::size_t k = 0; k < c.g1.size(); ++k) c.g1[k] = 1.0 + 0.8 * std::sin(0.9 * static_cast<double>(k));
+  for (std::size_t k = 0; k < c.g2.size(); ++k) c.g2[k] = 0.6 + 0.5 * std::cos(0.41 * static_cast<double>(k));
+  c.source.resize(static_cast<std::size_t>(n1 * n2));
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i)
+      c.source[static_cast<std::size_t>(i + n1 * j)] = std::cos(waves * kPi * (i + 0.5) / n1) + 0.05 * j;
+  return c;
+}
+
+// Two solvers that have solved the same problem: the perturbation solve on their factorisations,
+// then with a sub-cell diagonal added, agree to round-off.
+void check_same_linearisation(ReynoldsFvSolver& a, ReynoldsFvSolver& b, int nodes) {
+  Eigen::VectorXd rhs(nodes), d_a, d_b;
+  for (int k = 0; k < nodes; ++k) rhs[k] = std::sin(0.3 * k);
+  a.solve_linearized(rhs, d_a);
+  b.solve_linearized(rhs, d_b);
+  CHECK((d_b - d_a).cwiseAbs().maxCoeff() < 1e-12 * d_a.cwiseAbs().maxCoeff());
+  std::vector<double> extra(static_cast<std::size_t>(nodes));
+  for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = k % 7 == 0 ? 2.5 : 0.0;
+  a.refactorize_linearized(extra);
+  b.refactorize_linearized(extra);
+  a.solve_linearized(rhs, d_a);
+  b.solve_linearized(rhs, d_b);
+  CHECK((d_b - d_a).cwiseAbs().maxCoeff() < 1e-12 * d_a.cwiseAbs().maxCoeff());
+}
+
 }  // namespace
 
 TEST_CASE("reynolds_fv: 1-D variable-coefficient problem converges at second order") {
@@ -300,14 +332,7 @@ TEST_CASE("reynolds_fv: the banded Cholesky gives UMFPACK's solution, active set
   // so that the LCP cavitates part of it, variable conductances and two fixed nodes.
   const int n1 = 16, n2 = 11;
   const FvGrid grid{n1, n2, false};
-  FvCoefficients c;
-  c.g1.resize(static_cast<std::size_t>((n1 + 1) * n2));
-  c.g2.resize(static_cast<std::size_t>(n1 * (n2 + 1)));
-  for (std::size_t k = 0; k < c.g1.size(); ++k) c.g1[k] = 1.0 + 0.8 * std::sin(0.9 * static_cast<double>(k));
-  for (std::size_t k = 0; k < c.g2.size(); ++k) c.g2[k] = 0.6 + 0.5 * std::cos(0.41 * static_cast<double>(k));
-  c.source.resize(static_cast<std::size_t>(n1 * n2));
-  for (int j = 0; j < n2; ++j)
-    for (int i = 0; i < n1; ++i) c.source[static_cast<std::size_t>(i + n1 * j)] = std::cos(kPi * (i + 0.5) / n1) + 0.05 * j;
+  FvCoefficients c = pad_problem(n1, n2, 1.0);
   c.fixed.assign(c.source.size(), 0);
   c.fixed[37] = c.fixed[90] = 1;
   for (Cavitation mode : {Cavitation::none, Cavitation::reynolds}) {
@@ -323,19 +348,7 @@ TEST_CASE("reynolds_fv: the banded Cholesky gives UMFPACK's solution, active set
     if (mode == Cavitation::reynolds) CHECK(i_lu.cavitated_nodes > 10);  // the free boundary is exercised
     const double scale = p_lu.cwiseAbs().maxCoeff();
     CHECK((p_band - p_lu).cwiseAbs().maxCoeff() < 1e-12 * scale);
-    // The perturbation solve on the same factorisation, then with a sub-cell diagonal added.
-    Eigen::VectorXd rhs(n1 * n2), d_lu, d_band;
-    for (int k = 0; k < n1 * n2; ++k) rhs[k] = std::sin(0.3 * k);
-    lu.solve_linearized(rhs, d_lu);
-    band.solve_linearized(rhs, d_band);
-    CHECK((d_band - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
-    std::vector<double> extra(static_cast<std::size_t>(n1 * n2));
-    for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = k % 7 == 0 ? 2.5 : 0.0;
-    lu.refactorize_linearized(extra);
-    band.refactorize_linearized(extra);
-    lu.solve_linearized(rhs, d_lu);
-    band.solve_linearized(rhs, d_band);
-    CHECK((d_band - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
+    check_same_linearisation(lu, band, n1 * n2);
   }
   // A periodic grid cannot be banded in node order: the request falls back to UMFPACK.
   const FvGrid ring{n1, n2, true};
@@ -350,14 +363,7 @@ TEST_CASE("reynolds_fv: CHOLMOD gives UMFPACK's solution, active set and lineari
   // The same pad-like problem as above, on the open and on the periodic grid (the journal's ring,
   // which the banded solver cannot take): two direct solvers of one SPD system agree to round-off.
   const int n1 = 24, n2 = 9;
-  FvCoefficients c;
-  c.g1.resize(static_cast<std::size_t>((n1 + 1) * n2));
-  c.g2.resize(static_cast<std::size_t>(n1 * (n2 + 1)));
-  for (std::size_t k = 0; k < c.g1.size(); ++k) c.g1[k] = 1.0 + 0.8 * std::sin(0.9 * static_cast<double>(k));
-  for (std::size_t k = 0; k < c.g2.size(); ++k) c.g2[k] = 0.6 + 0.5 * std::cos(0.41 * static_cast<double>(k));
-  c.source.resize(static_cast<std::size_t>(n1 * n2));
-  for (int j = 0; j < n2; ++j)
-    for (int i = 0; i < n1; ++i) c.source[static_cast<std::size_t>(i + n1 * j)] = std::cos(2.0 * kPi * (i + 0.5) / n1) + 0.05 * j;
+  const FvCoefficients c = pad_problem(n1, n2, 2.0);
   for (bool periodic : {false, true})
     for (bool with_fixed : {false, true})
       for (Cavitation mode : {Cavitation::none, Cavitation::reynolds}) {
@@ -380,18 +386,7 @@ TEST_CASE("reynolds_fv: CHOLMOD gives UMFPACK's solution, active set and lineari
         if (mode == Cavitation::reynolds) CHECK(i_lu.cavitated_nodes > 20);  // the free boundary is exercised
         const double scale = p_lu.cwiseAbs().maxCoeff();
         CHECK((p_chol - p_lu).cwiseAbs().maxCoeff() < 1e-12 * scale);
-        Eigen::VectorXd rhs(n1 * n2), d_lu, d_chol;
-        for (int k = 0; k < n1 * n2; ++k) rhs[k] = std::sin(0.3 * k);
-        lu.solve_linearized(rhs, d_lu);
-        chol.solve_linearized(rhs, d_chol);
-        CHECK((d_chol - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
-        std::vector<double> extra(static_cast<std::size_t>(n1 * n2));
-        for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = k % 7 == 0 ? 2.5 : 0.0;
-        lu.refactorize_linearized(extra);
-        chol.refactorize_linearized(extra);
-        lu.solve_linearized(rhs, d_lu);
-        chol.solve_linearized(rhs, d_chol);
-        CHECK((d_chol - d_lu).cwiseAbs().maxCoeff() < 1e-12 * d_lu.cwiseAbs().maxCoeff());
+        check_same_linearisation(lu, chol, n1 * n2);
         // The residual of CHOLMOD's own solution (independent of UMFPACK): M p = s on the film.
         Eigen::VectorXd mp;
         apply_fv_operator(grid, cc, p_chol, mp);
